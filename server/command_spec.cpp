@@ -113,6 +113,28 @@ void assign_member(Command& c, const ArgValue& v) {
   store(std::get<S>(c).*Member, v);
 }
 
+template <class T>
+void load(const T& member, std::vector<ArgValue>& out) {
+  out.emplace_back(std::in_place_type<T>, member);
+}
+template <class T>
+void load(const std::optional<T>& member, std::vector<ArgValue>& out) {
+  if (member)
+    out.emplace_back(std::in_place_type<T>, *member);
+  else
+    out.emplace_back(std::monostate{});
+}
+template <class T>
+void load(const std::vector<T>& member, std::vector<ArgValue>& out) {
+  for (const T& x : member) out.emplace_back(std::in_place_type<T>, x);
+}
+
+template <auto Member>
+void extract_member(const Command& c, std::vector<ArgValue>& out) {
+  using S = typename MemberOf<decltype(Member)>::Struct;
+  load(std::get<S>(c).*Member, out);
+}
+
 enum ArgFlag : unsigned { kRequired = 0, kOptional = 1, kRepeats = 2 };
 
 /// One argument, filling `Member` of the verb's struct. The argument type must yield what the
@@ -127,7 +149,8 @@ consteval ArgSpec arg(std::string_view name, ArgType type, unsigned flags = kReq
           .type = type,
           .optional = (flags & kOptional) != 0,
           .repeats = repeats,
-          .assign = &assign_member<Member>};
+          .assign = &assign_member<Member>,
+          .extract = &extract_member<Member>};
 }
 
 template <class F>

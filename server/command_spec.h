@@ -22,6 +22,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "server/argument.h"
 #include "server/command.h"
@@ -63,6 +64,9 @@ struct ArgSpec {
   bool repeats = false;   ///< the last argument may be given one or more times
   /// Stores one parsed value (monostate: omitted) into the member this argument fills.
   void (*assign)(Command&, const ArgValue&) = nullptr;
+  /// The inverse: appends the member's value (monostate for an empty optional; every element
+  /// of a repeating argument's vector). to_text() (command_text.h) writes lines from it.
+  void (*extract)(const Command&, std::vector<ArgValue>& out) = nullptr;
 };
 
 struct CommandSpec {

@@ -1,8 +1,12 @@
 #include "server/command_text.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "core/units.h"
+#include "server/command_spec.h"
 
 namespace tgf::server {
 
@@ -18,102 +22,103 @@ std::string number(double v, int decimals) {
   return s == "-0" ? std::string(1, '0') : s;
 }
 
-std::string deg(double rad) {
-  return number(units::rad_to_deg(rad), 10);
-}
-std::string ft(double m) {
-  return number(units::m_to_ft(m), 6);
-}
-std::string fpm(double mps) {
-  return number(units::mps_to_fpm(mps), 6);
-}
-std::string speed(const SpeedTarget& s) {
-  return s.is_mach() ? fmt::format("M{}", number(s.value, 10))
-                     : number(units::mps_to_kt(s.value), 6);
+template <class T>
+const T* as(const ArgValue& v) {
+  return std::get_if<T>(&v);
 }
 
-struct Writer {
-  std::string operator()(const CreateAircraft& c) const {
-    return fmt::format("CRE {} {} {} {} {} {} {}", c.callsign, c.type, deg(c.lat_rad),
-                       deg(c.lon_rad), deg(c.hdg_rad), ft(c.alt_m), speed(c.speed));
-  }
-  std::string operator()(const DeleteAircraft& c) const {
-    return fmt::format("DEL {}", c.callsign);
-  }
-  std::string operator()(const QueryPosition& c) const { return fmt::format("POS {}", c.callsign); }
-  std::string operator()(const SetHeading& c) const {
-    const char* turn = c.turn == TurnDirection::left    ? " L"
-                       : c.turn == TurnDirection::right ? " R"
-                                                        : "";
-    return fmt::format("HDG {} {}{}", c.callsign, deg(c.hdg_rad), turn);
-  }
-  std::string operator()(const SetAltitude& c) const {
-    std::string s = fmt::format("ALT {} {}", c.callsign, ft(c.alt_m));
-    if (c.rate_mps) s += fmt::format(" {}", fpm(*c.rate_mps));
-    return s;
-  }
-  std::string operator()(const SetSpeed& c) const {
-    return fmt::format("SPD {} {}", c.callsign, speed(c.speed));
-  }
-  std::string operator()(const SetVerticalSpeed& c) const {
-    return fmt::format("VS {} {}", c.callsign, fpm(c.vs_mps));
-  }
-  std::string operator()(const SetSquawk& c) const {
-    return fmt::format("SQUAWK {} {:04o}", c.callsign, c.code);
-  }
-  std::string operator()(const Ident& c) const { return fmt::format("IDENT {}", c.callsign); }
-  std::string operator()(const DefineWaypoint& c) const {
-    return fmt::format("DEFWPT {} {} {}", c.name, deg(c.lat_rad), deg(c.lon_rad));
-  }
-  std::string operator()(const AddWaypoint& c) const {
-    std::string s = fmt::format("ADDWPT {},{}", c.callsign, c.waypoint);
-    if (c.alt_m || c.speed) s += fmt::format(",{}", c.alt_m ? ft(*c.alt_m) : std::string{});
-    if (c.speed) s += fmt::format(",{}", speed(*c.speed));
-    return s;
-  }
-  std::string operator()(const AssignRoute& c) const {
-    std::string s = fmt::format("ROUTE {}", c.callsign);
-    for (const std::string& w : c.waypoints) s += fmt::format(" {}", w);
-    return s;
-  }
-  std::string operator()(const DirectTo& c) const {
-    return fmt::format("DIRECT {} {}", c.callsign, c.waypoint);
-  }
-  std::string operator()(const CaptureRoute& c) const {
-    return fmt::format("CAPTURE {}", c.callsign);
-  }
-  std::string operator()(const InterceptRoute& c) const {
-    return fmt::format("INTERCEPT {}", c.callsign);
-  }
-  std::string operator()(const FlyIls& c) const {
-    return fmt::format("ILS {} {}", c.callsign, c.runway);
-  }
-  std::string operator()(const SetWind& c) const {
-    return fmt::format("WIND {} {} {} {} {}", deg(c.lat_rad), deg(c.lon_rad),
-                       c.alt_m ? ft(*c.alt_m) : std::string("*"), deg(c.from_rad),
-                       number(units::mps_to_kt(c.speed_mps), 6));
-  }
-  std::string operator()(const Pause&) const { return "PAUSE"; }
-  std::string operator()(const Resume&) const { return "OP"; }
-  std::string operator()(const SetRate& c) const {
-    return fmt::format("RATE {}", number(c.factor, 6));
-  }
-  std::string operator()(const ListAircraft&) const { return "LIST"; }
-  std::string operator()(const QueryStatus&) const { return "STATUS"; }
-  std::string operator()(const Help& c) const {
-    return c.verb.empty() ? std::string("HELP") : fmt::format("HELP {}", c.verb);
-  }
-  std::string operator()(const SetFormat& c) const {
-    return c.format == ReplyFormat::json ? "FORMAT JSON" : "FORMAT TEXT";
-  }
-  std::string operator()(const Authenticate& c) const { return fmt::format("AUTH {}", c.token); }
-  std::string operator()(const Quit&) const { return "QUIT"; }
-};
+std::string real(const ArgValue& v, double (*to_unit)(double), int decimals) {
+  const double* x = as<double>(v);
+  return x ? number(to_unit(*x), decimals) : std::string{};
+}
+
+double same(double x) {
+  return x;
+}
 
 }  // namespace
 
+std::string format_argument(ArgType type, const ArgValue& value) {
+  switch (type) {
+    case ArgType::callsign:
+    case ArgType::aircraft_type:
+    case ArgType::waypoint:
+    case ArgType::verb:
+    case ArgType::token: {
+      const std::string* s = as<std::string>(value);
+      return s ? *s : std::string{};
+    }
+    case ArgType::latitude:
+    case ArgType::longitude:
+    case ArgType::heading:
+    case ArgType::wind_direction:
+      return real(value, units::rad_to_deg, 10);
+    case ArgType::altitude:
+      return real(value, units::m_to_ft, 6);
+    case ArgType::wind_altitude:
+      return as<double>(value) ? real(value, units::m_to_ft, 6) : std::string("*");
+    case ArgType::vertical_speed:
+    case ArgType::climb_rate:
+      return real(value, units::mps_to_fpm, 6);
+    case ArgType::wind_speed:
+      return real(value, units::mps_to_kt, 6);
+    case ArgType::rate:
+      return real(value, same, 6);
+    case ArgType::speed: {
+      const SpeedTarget* s = as<SpeedTarget>(value);
+      if (!s) return {};
+      return s->is_mach() ? fmt::format("M{}", number(s->value, 10))
+                          : number(units::mps_to_kt(s->value), 6);
+    }
+    case ArgType::turn: {
+      const TurnDirection* t = as<TurnDirection>(value);
+      if (!t) return {};
+      return *t == TurnDirection::left ? "L" : *t == TurnDirection::right ? "R" : "";
+    }
+    case ArgType::squawk: {
+      const std::uint16_t* code = as<std::uint16_t>(value);
+      return code ? fmt::format("{:04o}", *code) : std::string{};
+    }
+    case ArgType::format: {
+      const ReplyFormat* f = as<ReplyFormat>(value);
+      if (!f) return {};
+      return *f == ReplyFormat::json ? "JSON" : "TEXT";
+    }
+  }
+  return {};
+}
+
 std::string to_text(const Command& command) {
-  return std::visit(Writer{}, command);
+  const CommandSpec& spec = spec_of(command);
+  const Command blank = spec.make();
+  std::vector<std::string> tokens;
+  std::vector<ArgValue> values, defaults;
+  for (const ArgSpec& arg : spec.args) {
+    values.clear();
+    arg.extract(command, values);
+    if (arg.repeats) {
+      for (const ArgValue& v : values) tokens.push_back(format_argument(arg.type, v));
+      continue;
+    }
+    if (arg.optional) {
+      defaults.clear();
+      arg.extract(blank, defaults);
+      if (values.front() == defaults.front()) {
+        tokens.emplace_back();
+        continue;
+      }
+    }
+    tokens.push_back(format_argument(arg.type, values.front()));
+  }
+  while (!tokens.empty() && tokens.back().empty()) tokens.pop_back();
+  const bool gap = std::any_of(tokens.begin(), tokens.end(),
+                               [](const std::string& t) { return t.empty(); });
+  std::string line(spec.verb);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    line += (i == 0 || !gap) ? ' ' : ',';
+    line += tokens[i];
+  }
+  return line;
 }
 
 }  // namespace tgf::server

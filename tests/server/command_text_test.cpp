@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "server/command_parser.h"
 #include "server/command_spec.h"
 
@@ -27,8 +31,14 @@ TEST(CommandText, CanonicalLines) {
   EXPECT_EQ(to_text(parsed("SQ KLM1 0042")), "SQUAWK KLM1 0042");
   EXPECT_EQ(to_text(parsed("DEFWPT SPY 522030N 0045100E")), "DEFWPT SPY 52.3416666667 4.85");
   EXPECT_EQ(to_text(parsed("ADDWPT KLM1 SPY,,250")), "ADDWPT KLM1,SPY,,250");
-  EXPECT_EQ(to_text(parsed("ADDWPT KLM1 SPY FL50")), "ADDWPT KLM1,SPY,5000");
-  EXPECT_EQ(to_text(parsed("ADDWPT KLM1 SPY")), "ADDWPT KLM1,SPY");
+  EXPECT_EQ(to_text(parsed("ADDWPT KLM1 SPY FL50")), "ADDWPT KLM1 SPY 5000");
+  EXPECT_EQ(to_text(parsed("ADDWPT KLM1,SPY")), "ADDWPT KLM1 SPY");
+  EXPECT_EQ(to_text(parsed("HDG KLM1 90")), "HDG KLM1 90");
+  EXPECT_EQ(to_text(parsed("ROUTE KLM1 SPY EEL KJFK/04L")), "ROUTE KLM1 SPY EEL KJFK/04L");
+  EXPECT_EQ(to_text(parsed("help")), "HELP");
+  EXPECT_EQ(to_text(parsed("help alt")), "HELP ALT");
+  EXPECT_EQ(to_text(parsed("format json")), "FORMAT JSON");
+  EXPECT_EQ(to_text(parsed("WIND 52 4 FL100 270 35")), "WIND 52 4 10000 270 35");
   EXPECT_EQ(to_text(parsed("WIND 52 4 * 270 35")), "WIND 52 4 * 270 35");
   EXPECT_EQ(to_text(parsed("DCT KLM1 EEL")), "DIRECT KLM1 EEL");
   EXPECT_EQ(to_text(parsed("HOLD")), "PAUSE");
@@ -36,12 +46,56 @@ TEST(CommandText, CanonicalLines) {
   EXPECT_EQ(to_text(parsed("DTMULT 2.5")), "RATE 2.5");
 }
 
+// Every value the example's line gave comes back from its canonical line (within the
+// decimals to_text keeps), argument by argument, read through the table's own extractors.
+void expect_same_values(const CommandSpec& spec, const Command& a, const Command& b,
+                        const std::string& line) {
+  for (const ArgSpec& arg : spec.args) {
+    std::vector<ArgValue> va, vb;
+    arg.extract(a, va);
+    arg.extract(b, vb);
+    ASSERT_EQ(va.size(), vb.size()) << line << ": " << arg.name;
+    for (std::size_t i = 0; i < va.size(); ++i) {
+      const double* x = std::get_if<double>(&va[i]);
+      const double* y = std::get_if<double>(&vb[i]);
+      if (x && y) {
+        EXPECT_NEAR(*x, *y, 1e-9 * std::max(1.0, std::abs(*x))) << line << ": " << arg.name;
+      } else if (const auto* s = std::get_if<SpeedTarget>(&va[i])) {
+        const auto* t = std::get_if<SpeedTarget>(&vb[i]);
+        ASSERT_NE(t, nullptr) << line << ": " << arg.name;
+        EXPECT_EQ(s->kind, t->kind) << line;
+        EXPECT_NEAR(s->value, t->value, 1e-9 * std::max(1.0, s->value)) << line;
+      } else {
+        EXPECT_TRUE(va[i] == vb[i]) << line << ": " << arg.name;
+      }
+    }
+  }
+}
+
 TEST(CommandText, EveryExampleRoundTrips) {
   for (const CommandSpec& c : command_table()) {
-    const std::string once = to_text(parsed(c.example));
-    EXPECT_EQ(to_text(parsed(once)), once) << c.example;
-    EXPECT_EQ(find_command(once.substr(0, once.find_first_of(" ,"))), &c) << once;
+    const Command original = parsed(c.example);
+    const std::string once = to_text(original);
+    const Command again = parsed(once);
+    EXPECT_EQ(&spec_of(again), &c) << once;
+    expect_same_values(c, original, again, once);
+    EXPECT_EQ(to_text(again), once) << c.example;
   }
+}
+
+// An omitted optional argument before a given one keeps its place with commas.
+TEST(CommandText, GapsKeepTheirPlace) {
+  const Command c = parsed("ADDWPT KLM1,SPY,,M.78");
+  EXPECT_EQ(to_text(c), "ADDWPT KLM1,SPY,,M0.78");
+  expect_same_values(spec_of(c), c, parsed(to_text(c)), to_text(c));
+}
+
+TEST(CommandText, FormatArgumentCoversEveryType) {
+  EXPECT_EQ(format_argument(ArgType::squawk, ArgValue{std::uint16_t{07700}}), "7700");
+  EXPECT_EQ(format_argument(ArgType::wind_altitude, ArgValue{}), "*");
+  EXPECT_EQ(format_argument(ArgType::turn, ArgValue{TurnDirection::right}), "R");
+  EXPECT_EQ(format_argument(ArgType::speed, ArgValue{SpeedTarget::mach(0.78)}), "M0.78");
+  EXPECT_EQ(format_argument(ArgType::altitude, ArgValue{}), "");
 }
 
 }  // namespace
