@@ -307,16 +307,12 @@ bool parse_argument(ArgType type, std::string_view text, ArgValue& out, std::str
       out = units::fpm_to_mps(std::abs(v));
       return true;
     case ArgType::turn: {
-      const std::string u = upper(text);
-      if (u == "L" || u == "LEFT") {
-        out = TurnDirection::left;
-      } else if (u == "R" || u == "RIGHT") {
-        out = TurnDirection::right;
-      } else {
-        why = quoted(text) + " is not a turn direction (L or R)";
-        return false;
+      if (const auto turn = from_string<TurnDirection>(upper(text))) {
+        out = *turn;
+        return true;
       }
-      return true;
+      why = quoted(text) + " is not a turn direction (" + kTurnDirectionNames.allowed() + ")";
+      return false;
     }
     case ArgType::squawk: {
       std::uint16_t code = 0;
@@ -347,16 +343,12 @@ bool parse_argument(ArgType type, std::string_view text, ArgValue& out, std::str
       out = v;
       return true;
     case ArgType::format: {
-      const std::string u = upper(text);
-      if (u == "TEXT") {
-        out = ReplyFormat::text;
-      } else if (u == "JSON") {
-        out = ReplyFormat::json;
-      } else {
-        why = quoted(text) + " is not a format (TEXT or JSON)";
-        return false;
+      if (const auto format = from_string<ReplyFormat>(upper(text))) {
+        out = *format;
+        return true;
       }
-      return true;
+      why = quoted(text) + " is not a format (" + kReplyFormatNames.allowed() + ")";
+      return false;
     }
     case ArgType::token:
       if (text.size() > kLimits.max_token_chars) {

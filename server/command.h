@@ -18,6 +18,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace tgf::server {
 
 /// A speed target: calibrated airspeed or Mach number, as the pilot gave it.
@@ -34,9 +36,18 @@ struct SpeedTarget {
 
 /// Which way to turn onto a new heading.
 enum class TurnDirection : std::uint8_t { shortest, left, right };
+/// As typed (any case); the first name of each value is the canonical one. `shortest` is the
+/// turn when none is given, so it has no name.
+inline constexpr EnumNames<TurnDirection, 4> kTurnDirectionNames{
+    {{{TurnDirection::left, "L"}, {TurnDirection::right, "R"}, {TurnDirection::left, "LEFT"},
+      {TurnDirection::right, "RIGHT"}}}};
+constexpr const auto& enum_names(TurnDirection) { return kTurnDirectionNames; }
 
 /// Reply format of one control session.
 enum class ReplyFormat : std::uint8_t { text, json };
+inline constexpr EnumNames<ReplyFormat, 2> kReplyFormatNames{
+    {{{ReplyFormat::text, "TEXT"}, {ReplyFormat::json, "JSON"}}}};
+constexpr const auto& enum_names(ReplyFormat) { return kReplyFormatNames; }
 
 // --- traffic ---------------------------------------------------------------------------------
 /// CRE: create an aircraft.

@@ -73,7 +73,8 @@ std::string format_argument(ArgType type, const ArgValue& value) {
     case ArgType::turn: {
       const TurnDirection* t = as<TurnDirection>(value);
       if (!t) return {};
-      return *t == TurnDirection::left ? "L" : *t == TurnDirection::right ? "R" : "";
+      return *t == TurnDirection::shortest ? std::string{}
+                                           : std::string(kTurnDirectionNames.name(*t));
     }
     case ArgType::squawk: {
       const std::uint16_t* code = as<std::uint16_t>(value);
@@ -82,7 +83,7 @@ std::string format_argument(ArgType type, const ArgValue& value) {
     case ArgType::format: {
       const ReplyFormat* f = as<ReplyFormat>(value);
       if (!f) return {};
-      return *f == ReplyFormat::json ? "JSON" : "TEXT";
+      return std::string(kReplyFormatNames.name(*f));
     }
   }
   return {};
@@ -111,8 +112,8 @@ std::string to_text(const Command& command) {
     tokens.push_back(format_argument(arg.type, values.front()));
   }
   while (!tokens.empty() && tokens.back().empty()) tokens.pop_back();
-  const bool gap = std::any_of(tokens.begin(), tokens.end(),
-                               [](const std::string& t) { return t.empty(); });
+  const bool gap =
+      std::any_of(tokens.begin(), tokens.end(), [](const std::string& t) { return t.empty(); });
   std::string line(spec.verb);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     line += (i == 0 || !gap) ? ' ' : ',';

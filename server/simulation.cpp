@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "server/command_spec.h"
+#include "server/server_settings.h"
 #include "dis/timestamp.h"
 
 namespace tgf::server {
@@ -22,14 +23,19 @@ Pacer::Config pacer_config(const SimulationConfig& c) {
           .max_lag_s = c.max_lag_s};
 }
 
+// The ranges are the settings table's (server_settings.cpp), so this API and the command line
+// cannot disagree.
 const SimulationConfig& validated(const SimulationConfig& c) {
-  if (!(c.dt_s > 0.0 && c.dt_s <= 10.0))
-    throw Error("dt: " + std::to_string(c.dt_s) + " s is outside (0, 10] s");
-  if (!(c.speed > 0.0 && c.speed <= 1000.0))
-    throw Error("speed: " + std::to_string(c.speed) + " is outside (0, 1000]");
-  if (c.duration_s && !(*c.duration_s >= 0.0)) throw Error("duration: must be >= 0 s");
-  if (!(c.trace_interval_s > 0.0)) throw Error("trace-interval: must be > 0 s");
-  if (!(c.max_lag_s > 0.0)) throw Error("max-lag: must be > 0 s");
+  ServerConfig probe;
+  probe.sim = c;
+  for (const Setting& s : server_settings()) {
+    if (s.type != SettingType::number && s.type != SettingType::integer) continue;
+    const std::string text = s.get(probe);
+    if (text.empty()) continue;  // an optional setting that is off
+    SettingValue value;
+    std::string why;
+    if (!parse_setting(s, text, value, why)) throw Error(std::string(s.name) + ": " + why);
+  }
   return c;
 }
 }  // namespace

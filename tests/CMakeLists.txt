@@ -29,6 +29,24 @@ foreach(dir ${TGF_TEST_DIRS})
   endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
+    list(APPEND TGF_ADDED_TEST_DIRS ${dir})
+  endif()
+endforeach()
+
+# tgf_sanitize_suites: only what the sanitizer pass runs (tools/test builds it in build-asan
+# instead of everything): the executables of each folder whose LABELS include `sanitize`, with
+# what they depend on (add_dependencies in the folders).
+add_custom_target(tgf_sanitize_suites)
+foreach(dir ${TGF_ADDED_TEST_DIRS})
+  get_property(labels DIRECTORY ${dir} PROPERTY LABELS)
+  if("sanitize" IN_LIST labels)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t ${targets})
+      get_property(type TARGET ${t} PROPERTY TYPE)
+      if(type STREQUAL "EXECUTABLE")
+        add_dependencies(tgf_sanitize_suites ${t})
+      endif()
+    endforeach()
   endif()
 endforeach()
 

@@ -231,22 +231,25 @@ const Block& require_block(const BadaText& t, const std::vector<Block>& blocks,
 }
 
 // --- OPF -------------------------------------------------------------------------------------
+// BADA 3 User Manual 3.4.1 (OPF "Actype" line): engine type Jet/Turboprop/Piston (any case),
+// wake category L/M/H/J.
+inline constexpr EnumNames<EngineType, 3> kOpfEngineNames{{{{EngineType::jet, "JET"},
+                                                            {EngineType::turboprop, "TURBOPROP"},
+                                                            {EngineType::piston, "PISTON"}}}};
+inline constexpr EnumNames<WakeCategory, 4> kOpfWakeNames{
+    {{{WakeCategory::light, "L"}, {WakeCategory::medium, "M"}, {WakeCategory::heavy, "H"},
+      {WakeCategory::super, "J"}}}};
+
 EngineType parse_engine_type(const BadaText& t, const DataLine& d) {
   const std::string_view text = t.field(d, 3, "engine_type");
-  const std::string u = upper(text);
-  if (u == "JET") return EngineType::jet;
-  if (u == "TURBOPROP") return EngineType::turboprop;
-  if (u == "PISTON") return EngineType::piston;
-  t.fail(d.number, "engine_type", text, "is not Jet, Turboprop or Piston");
+  if (const auto e = kOpfEngineNames.find(upper(text))) return *e;
+  t.fail(d.number, "engine_type", text, "is not one of " + kOpfEngineNames.allowed());
 }
 
 WakeCategory parse_wake(const BadaText& t, const DataLine& d) {
   const std::string_view text = t.field(d, 4, "wake_category");
-  if (text == "L") return WakeCategory::light;
-  if (text == "M") return WakeCategory::medium;
-  if (text == "H") return WakeCategory::heavy;
-  if (text == "J") return WakeCategory::super;
-  t.fail(d.number, "wake_category", text, "is not L, M, H or J");
+  if (const auto w = kOpfWakeNames.find(text)) return *w;
+  t.fail(d.number, "wake_category", text, "is not one of " + kOpfWakeNames.allowed());
 }
 
 /// The model name of the comment line after the Actype data ("Medium twin jet with XXX engines").

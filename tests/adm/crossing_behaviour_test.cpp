@@ -177,7 +177,8 @@ class CrossingRestriction : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
     type_ = test::fleet_type(GetParam().code);
-    if (!type_) GTEST_SKIP() << "open fleet type " << GetParam().code << " not found";
+    ASSERT_NE(type_, nullptr) << "the shipped fleet is broken: open fleet type " << GetParam().code
+                              << " not found";
   }
   const perf::AircraftType* type_ = nullptr;
 };

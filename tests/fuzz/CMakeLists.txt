@@ -3,6 +3,8 @@
 # With TGF_FUZZ (clang; tools/fuzz builds build-fuzz/) they link libFuzzer and every library is
 # instrumented; otherwise fuzz_replay.cpp's main replays the corpus, and CTest runs that replay
 # (labels fuzz_corpus and sanitize) so every seed and past crash stays a regression test.
+# The corpus replays run in the sanitizer pass (tgf_sanitize_suites builds this folder).
+set_property(DIRECTORY APPEND PROPERTY LABELS sanitize)
 file(GLOB TGF_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 foreach(src ${TGF_FUZZ_SOURCES})
   get_filename_component(target ${src} NAME_WE)
