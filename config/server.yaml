@@ -81,5 +81,7 @@ trace:
   # file: trace.csv                # Write a CSV trace (one row per aircraft per interval); --trace
   # Record every DIS datagram sent as a pcap (Wireshark, tgf-replay); --record
   # record_pcap: run.pcap
+  # Record the run's configuration and every command with its tick, for --replay-journal (docs/reproducing-incidents.md); --journal
+  # journal: run.journal
   # Simulated seconds between trace rows; [0.001, 86400]; --trace-interval
   interval_s: 1

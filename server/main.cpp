@@ -11,6 +11,7 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,10 +20,14 @@
 #include "adm/performance/bada_loader.h"
 #include "adm/performance/fleet_loader.h"
 #include "server/control_server.h"
+#include "server/journal.h"
+#include "server/journal_config.h"
+#include "server/journal_writer.h"
 #include "server/scenario.h"
 #include "server/server_config.h"
 #include "server/server_settings.h"
 #include "server/simulation.h"
+#include "server/state_digest.h"
 #include "server/type_standins.h"
 
 namespace {
@@ -63,6 +68,30 @@ std::shared_ptr<tgf::perf::TypeCatalog> load_types(const tgf::server::ServerConf
                  n, table.string());
   }
   return catalog;
+}
+
+/// --replay-journal: reads the journal and takes its configuration (the command line still
+/// wins, and what it changes is reported); throws tgf::Error listing every difference.
+tgf::server::Journal replay_configuration(
+    tgf::server::ServerConfig& cfg,
+    const std::vector<std::pair<const tgf::server::Setting*, tgf::server::SettingValue>>& given) {
+  using namespace tgf::server;
+  if (!cfg.journal_file.empty())
+    throw tgf::Error("--journal with --replay-journal: a replay repeats its journal, it does "
+                     "not write another");
+  Journal journal = read_journal(cfg.replay_journal_file);
+  auto problems = adopt_journal_settings(journal.header, cfg);
+  for (const auto& [setting, value] : given) setting->set(cfg, value);
+  for (auto& d : journal_differences(journal, journal_header(cfg))) problems.push_back(d);
+  if (!problems.empty()) {
+    std::string what = journal.name + ": this run does not match the journaled run:";
+    for (const auto& p : problems) what += "\n  " + p;
+    throw tgf::Error(what);
+  }
+  // Nothing from outside may change a replay: every command comes from the journal.
+  cfg.control_enabled = false;
+  cfg.sim.dis_listen_port = 0;
+  return journal;
 }
 
 void setup_logging(const tgf::server::ServerConfig& c) {
@@ -133,6 +162,8 @@ int main(int argc, char** argv) {
         config_file.empty() ? config_dir / "server.yaml" : std::filesystem::path(config_file), cfg);
     for (const auto& [setting, value] : given) setting->set(cfg, value);
     if (cfg.scenario.empty()) cfg.scenario = config_dir / "scenarios" / "default.yaml";
+    std::optional<Journal> replay;
+    if (!cfg.replay_journal_file.empty()) replay = replay_configuration(cfg, given);
     if (cfg.sim.as_fast_as_possible && !cfg.sim.duration_s)
       std::cerr << "tgf-server: --fast-time without --duration runs until stopped\n";
 
@@ -142,6 +173,18 @@ int main(int argc, char** argv) {
         apply_bank_limits(cfg, cfg.bada_dir.empty() ? tgf::perf::GlobalParams{}
                                                     : tgf::perf::load_bada_globals(cfg.bada_dir));
     Simulation sim(cfg.sim, types, global);
+    if (!cfg.journal_file.empty()) {
+      sim.set_journal(std::make_unique<JournalWriter>(cfg.journal_file, journal_header(cfg)));
+      spdlog::info("journal: {}", cfg.journal_file.string());
+    }
+    if (replay) {
+      spdlog::info("replay: {}: {} records{}, {} clock; control socket and DIS input off",
+                   replay->name, replay->records.size(),
+                   replay->end ? fmt::format(" to tick {}", replay->end->tick)
+                               : std::string(" (no end record)"),
+                   replay->header.clock == JournalClock::paced ? "paced" : "fast");
+      sim.set_replay(std::move(*replay));
+    }
     sim.load(load_scenario_file(cfg.scenario, cfg.strict_scenario));
     sim.set_resumable(cfg.control_enabled);
 
@@ -166,8 +209,9 @@ int main(int argc, char** argv) {
     sim.run();  // returns on a signal or at --duration; sends the deactivated PDUs
     g_simulation = nullptr;
     if (control) control->stop();
-    spdlog::info("tgf-server: clean stop");
-    return 0;
+    // The last line: scripts and the journal replay read the digest from it.
+    spdlog::info("tgf-server: clean stop state_digest={}", digest_hex(sim.final_digest()));
+    return sim.replay_diverged() ? 1 : 0;
   } catch (const tgf::Error& e) {
     std::cerr << "tgf-server: " << e.what() << "\n";
     return 2;

@@ -27,6 +27,8 @@ struct ServerConfig {
   std::optional<double> bank_nominal_rad, bank_max_rad, bank_nominal_to_ld_rad, bank_max_to_ld_rad;
   std::string log_level = "info";
   std::filesystem::path log_file;  ///< empty: console only
+  std::filesystem::path journal_file;         ///< --journal: record the run (journal.h)
+  std::filesystem::path replay_journal_file;  ///< --replay-journal: repeat a journaled run
 };
 
 /// The built-in defaults, with paths inside the source tree's config/ folder.

@@ -272,6 +272,13 @@ const std::array kSettings = std::to_array<Setting>({
      .shown_default = "none", .example = "run.pcap",
      .set = [](ServerConfig& c, const V& v) { c.sim.record_path = str(v); },
      .get = [](const ServerConfig& c) { return c.sim.record_path; }},
+    {.name = "journal", .yaml = "trace.journal", .flag = "--journal", .value_name = "FILE",
+     .type = T::path,
+     .help = "Record the run's configuration and every command with its tick, for "
+             "--replay-journal (docs/reproducing-incidents.md)",
+     .shown_default = "none", .example = "run.journal",
+     .set = [](ServerConfig& c, const V& v) { c.journal_file = str(v); },
+     .get = [](const ServerConfig& c) { return c.journal_file.string(); }},
     {.name = "trace-interval", .yaml = "trace.interval_s", .flag = "--trace-interval",
      .value_name = "S", .type = T::number, .lo = 1e-3, .hi = 86400.0,
      .help = "Simulated seconds between trace rows",
@@ -294,6 +301,13 @@ const std::array kSettings = std::to_array<Setting>({
      .type = T::endpoint, .help = "Control socket (control.address and control.port)",
      .set = [](ServerConfig& c, const V& v) { endpoint(v, c.control.address, c.control.port); },
      .get = [](const ServerConfig& c) { return endpoint_text(c.control.address, c.control.port); }},
+    {.name = "replay-journal", .flag = "--replay-journal", .value_name = "FILE",
+     .type = T::path,
+     .help = "Repeat a --journal run tick for tick with its configuration (paced, or with "
+             "--fast-time); no control socket or DIS input. Exit 1 if it diverges",
+     .shown_default = "off",
+     .set = [](ServerConfig& c, const V& v) { c.replay_journal_file = str(v); },
+     .get = [](const ServerConfig& c) { return c.replay_journal_file.string(); }},
 });
 
 std::string section_of(std::string_view yaml) {

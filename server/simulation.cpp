@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <thread>
+#include <type_traits>
 
 #include "core/error.h"
+#include "server/command_parser.h"
 #include "server/command_spec.h"
+#include "server/command_text.h"
+#include "server/state_digest.h"
 #include "dis/timestamp.h"
 
 namespace tgf::server {
@@ -14,6 +18,10 @@ namespace {
 // Flights per work item handed to a worker (dynamic balance; large enough to amortise the
 // atomic fetch, small enough to even out route-capture or turn costs).
 constexpr std::size_t kChunk = 64;
+
+// Journal time records hold steady_clock offsets in ns; they convert back exactly only if that
+// is the clock's own unit.
+static_assert(std::is_same_v<Simulation::Clock::duration, std::chrono::nanoseconds>);
 
 Pacer::Config pacer_config(const SimulationConfig& c) {
   return {.dt_s = c.dt_s,
@@ -79,8 +87,10 @@ void Simulation::load(const Scenario& scenario) {
                                                  : dynamics::WindField(airspace_.wind_layers);
   for (const auto& w : scenario.warnings) spdlog::warn("scenario: {}", w);
   if (!scenario.summary.empty()) spdlog::info("scenario: {}", scenario.summary);
-  timeline_ = scenario.entries;
+  // A replay takes every command from its journal, the t = 0 lines included.
+  timeline_ = replay_ ? std::vector<ScenarioEntry>{} : scenario.entries;
   timeline_next_ = 0;
+  source_ = "scenario";
   // Entries at t = 0 run now, so a scenario that cannot start fails at load with its line.
   while (timeline_next_ < timeline_.size() && timeline_[timeline_next_].time_s <= 0.0) {
     const auto& e = timeline_[timeline_next_++];
@@ -91,6 +101,7 @@ void Simulation::load(const Scenario& scenario) {
     if (!scenario.lenient) throw Error(what);
     spdlog::warn("scenario {} (not run; the load goes on as in BlueSky)", what);
   }
+  source_ = "api";
   spdlog::info("scenario '{}': {} aircraft, {} timed commands", scenario.name, traffic_.size(),
                timeline_.size() - timeline_next_);
 }
@@ -106,15 +117,53 @@ void Simulation::apply_due_scenario_commands() {
   }
 }
 
+void Simulation::set_replay(Journal journal) {
+  run_.as_fast_as_possible = journal.header.clock == JournalClock::fast;
+  replay_ = std::move(journal);
+  replay_next_ = 0;
+  replay_time_ = nullptr;
+}
+
+void Simulation::apply_due_journal_records() {
+  const auto& records = replay_->records;
+  while (replay_next_ < records.size() && records[replay_next_].tick <= ticks_) {
+    const JournalRecord& r = records[replay_next_++];
+    switch (r.kind) {
+      case JournalRecord::Kind::command: {
+        const Reply reply = apply(r.command);
+        const std::string_view got = reply.ok ? "OK" : to_string(reply.code);
+        if (got != r.reply) {
+          replay_diverged_ = true;
+          spdlog::error("{}:{}: replay diverges at tick {}: '{}' was answered {}, now {} {}",
+                        replay_->name, r.line, ticks_, r.text, r.reply, got, reply.message);
+        }
+        break;
+      }
+      case JournalRecord::Kind::dis_freeze:
+        run_.dis_frozen = true;
+        break;
+      case JournalRecord::Kind::dis_resume:
+        run_.dis_frozen = false;
+        run_.pacer.reanchor(Clock::now());
+        break;
+      case JournalRecord::Kind::time:
+        replay_time_ = &r;
+        break;
+    }
+  }
+}
+
 void Simulation::poll_exercise_control() {
   if (!listener_) return;
   while (const auto r = listener_->receive()) {
     if (r->action == dis::ControlAction::freeze && !run_.dis_frozen) {
       run_.dis_frozen = true;
+      if (journal_) journal_->dis_control(ticks_, true);
       spdlog::info("DIS Stop/Freeze from {}: simulation frozen", r->from);
     } else if (r->action == dis::ControlAction::resume && run_.dis_frozen) {
       run_.dis_frozen = false;
       run_.pacer.reanchor(Clock::now());
+      if (journal_) journal_->dis_control(ticks_, false);
       spdlog::info("DIS Start/Resume from {}: simulation running", r->from);
     }
   }
@@ -137,9 +186,16 @@ void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned wo
 }
 
 void Simulation::tick() {
-  poll_exercise_control();
-  queue_.drain(*this);
-  apply_due_scenario_commands();
+  if (replay_) {
+    apply_due_journal_records();
+  } else {
+    poll_exercise_control();
+    source_ = "control";
+    queue_.drain(*this);
+    source_ = "scenario";
+    apply_due_scenario_commands();
+    source_ = "api";
+  }
   dis_.reserve(traffic_.size());
   // One DIS time for the whole tick. In a paced run it is when the tick was due, not when it
   // ran: the state is the due instant's, and stamping it later made every aircraft's
@@ -149,7 +205,18 @@ void Simulation::tick() {
   // docs/performance.md).
   const auto now = Clock::now();
   const auto stamp = tick_due_ ? std::min(*tick_due_, now) : now;
-  tick_dis_time_s_ = run_.dis_time_s(stamp);
+  if (replay_time_) {
+    // The journaled run's DIS time of this tick, bit for bit (journal.h "time").
+    const std::int64_t offset =
+        replay_time_->offset_ns +
+        static_cast<std::int64_t>(ticks_ - replay_time_->tick) * replay_time_->step_ns;
+    tick_dis_time_s_ = std::chrono::duration<double>(std::chrono::nanoseconds(offset)).count();
+  } else {
+    tick_dis_time_s_ = run_.dis_time_s(stamp);
+    if (journal_ && !run_.as_fast_as_possible)
+      journal_->clock(ticks_, (stamp - run_.start_wall).count(),
+                      static_cast<std::int64_t>(1e9 * run_.pacer.dt_s() / run_.pacer.speed()));
+  }
   tick_past_hour_s_ = dis::seconds_past_utc_hour(
       std::chrono::system_clock::now() -
       std::chrono::duration_cast<std::chrono::system_clock::duration>(now - stamp));
@@ -169,6 +236,7 @@ void Simulation::tick() {
     next_trace_s_ += config_.trace_interval_s;
     if (next_trace_s_ <= run_.sim_time_s) next_trace_s_ = run_.sim_time_s + config_.trace_interval_s;
   }
+  ++ticks_;
 }
 
 StatsSnapshot Simulation::status_snapshot() const {
@@ -197,7 +265,15 @@ void Simulation::run() {
   run_.start_wall = run_.last_stats_wall = Clock::now();
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     if (config_.duration_s && run_.sim_time_s + 1e-9 >= *config_.duration_s) break;
-    if (run_.as_fast_as_possible && run_.stopped()) {
+    if (replay_) {
+      if (replay_->end && ticks_ >= replay_->end->tick) break;
+      if (run_.stopped() && replay_next_ >= replay_->records.size() && !replay_->end) {
+        spdlog::warn("replay: paused at t={:.1f}s after the journal's last record, which has no "
+                     "end (the run did not stop cleanly): stopping",
+                     run_.sim_time_s);
+        break;
+      }
+    } else if (run_.as_fast_as_possible && run_.stopped()) {
       // Paused as fast as possible: simulated time stands still, so neither --duration nor a
       // later scenario line can end the pause. Without a control socket nothing can: stop.
       // With one, wait for OP in short sleeps (each tick drains the command queue).
@@ -236,6 +312,9 @@ void Simulation::run() {
     run_.stats.record_tick(compute_s, late_s, compute_s > config_.dt_s / pacer.speed());
     periodic_outputs(end);
   }
+  final_digest_ = state_digest(traffic_.flights());
+  if (journal_) journal_->end(ticks_, final_digest_);
+  if (replay_) check_replay_end();
   deactivate_all();
   spdlog::info("stopped at t={:.1f}s after {} steps; {} aircraft deactivated", run_.sim_time_s,
                run_.steps, traffic_.size());
@@ -250,6 +329,29 @@ SimulationContext Simulation::context() {
           .dis_settings = config_.dis};
 }
 
+void Simulation::check_replay_end() {
+  const auto& name = replay_->name;
+  if (!replay_->end) {
+    spdlog::warn("replay: {} has no end record (the run did not stop cleanly); stopped at tick "
+                 "{}, state_digest={}",
+                 name, ticks_, digest_hex(final_digest_));
+    return;
+  }
+  const JournalEnd& end = *replay_->end;
+  if (ticks_ != end.tick) {
+    replay_diverged_ = true;
+    spdlog::error("replay: stopped at tick {} before the journal's end at tick {} ({}:{})",
+                  ticks_, end.tick, name, end.line);
+  } else if (final_digest_ != end.digest) {
+    replay_diverged_ = true;
+    spdlog::error("replay: state_digest={} at tick {}, the journal's is {} ({}:{}): diverged",
+                  digest_hex(final_digest_), ticks_, digest_hex(end.digest), name, end.line);
+  } else {
+    spdlog::info("replay: tick {} state_digest={} as in {}", ticks_, digest_hex(final_digest_),
+                 name);
+  }
+}
+
 Reply Simulation::apply(const Command& command) {
   const CommandSpec& spec = spec_of(command);
   if (spec.scope != Scope::simulation)
@@ -257,7 +359,19 @@ Reply Simulation::apply(const Command& command) {
                         std::string(spec.verb) + " is a session command; it is not for the "
                                                  "simulation");
   SimulationContext ctx = context();
-  return spec.simulation(command, ctx);
+  if (!journal_) return spec.simulation(command, ctx);
+  // Journaled, the command is applied as its journal line reads (to_text's precision: 1e-10
+  // degree, 1e-6 ft or kt), so that the replay, which parses the line, applies the very same
+  // values. A line that does not parse back is applied as given and refused by the replay.
+  const std::string text = to_text(command);
+  auto reparsed = parse_command(text);
+  const Command* applied = std::get_if<Command>(&reparsed);
+  if (!applied)
+    spdlog::warn("journal: '{}' does not parse back ({}); a replay will refuse its line", text,
+                 std::get<ParseError>(reparsed).message);
+  const Reply r = spec.simulation(applied ? *applied : command, ctx);
+  journal_->command(ticks_, source_, r.ok ? std::string_view("OK") : to_string(r.code), text);
+  return r;
 }
 
 void Simulation::deactivate_all() {

@@ -14,6 +14,11 @@
 /// still, and the ESPDUs go on at the heartbeat with the Frozen appearance bit.
 /// Per tick nothing allocates, locks or logs on the worker threads; buffers grow only when
 /// aircraft are added, between ticks.
+/// Journal (journal.h): with set_journal() every command the simulation applies, every DIS
+/// freeze/resume and every paced tick's DIS time that the step does not predict is recorded
+/// with its tick; with set_replay() the run takes them from a journal instead of the scenario's
+/// timeline, the control socket and the DIS input, and so repeats the journaled run tick for
+/// tick (the same state_digest, the same PDUs apart from their timestamps), paced or not.
 /// Tested end to end in tests/integration/ (the real tgf-server over loopback).
 
 #include <atomic>
@@ -33,6 +38,8 @@
 #include "server/dis_output.h"
 #include "server/exercise_control_listener.h"
 #include "server/flight.h"
+#include "server/journal.h"
+#include "server/journal_writer.h"
 #include "server/pacer.h"
 #include "server/run_state.h"
 #include "server/scenario.h"
@@ -92,6 +99,13 @@ class Simulation final : public CommandHandler {
   /// waiting forever; when it can, the run waits for OP without spinning (default: true).
   void set_resumable(bool resumable) { resumable_ = resumable; }
 
+  /// Records this run into `journal` (before load(), so the scenario's t = 0 lines are in it).
+  void set_journal(std::unique_ptr<JournalWriter> journal) { journal_ = std::move(journal); }
+  /// Repeats `journal` (before load(): the scenario then gives its environment and waypoints,
+  /// the journal every command). The DIS time follows the journal's clock; run() stops at the
+  /// journal's end and compares the state digest with it.
+  void set_replay(Journal journal);
+
   /// One tick without pacing (for benchmarks and tests): commands, step, publish, stats.
   void tick();
   /// Sends the final deactivated PDUs for every aircraft.
@@ -111,6 +125,13 @@ class Simulation final : public CommandHandler {
   StatsSnapshot status_snapshot() const;
   const dis::PublisherCounters* dis_counters() const { return dis_.counters(); }
   std::uint64_t steps() const { return run_.steps; }
+  /// Ticks run (paused ones too): the journal's tick numbers.
+  std::uint64_t ticks() const { return ticks_; }
+  /// The state digest (state_digest.h) when run() returned, before the final deactivation.
+  std::uint64_t final_digest() const { return final_digest_; }
+  /// A replay that did not end as its journal: an answer other than the journal's, another
+  /// state digest or tick count at the end, or an early stop. False when not replaying.
+  bool replay_diverged() const { return replay_diverged_; }
 
  private:
   // Per-worker tallies, each on its own cache line.
@@ -121,6 +142,10 @@ class Simulation final : public CommandHandler {
   /// What the verbs' handlers see (server/commands/command_context.h).
   SimulationContext context();
   void apply_due_scenario_commands();
+  void apply_due_journal_records();
+  void check_replay_end();
+  /// Where the running command came from, for the journal: "scenario", "control" or "api".
+  const char* source_ = "api";
   void step_and_encode(std::size_t begin, std::size_t end, unsigned worker);
   void poll_exercise_control();
   void periodic_outputs(Clock::time_point now);
@@ -150,6 +175,14 @@ class Simulation final : public CommandHandler {
   std::atomic<bool> stop_requested_{false};
   bool resumable_ = true;
   bool pause_reported_ = false;  ///< the fast-time pause message was logged
+
+  std::uint64_t ticks_ = 0;
+  std::uint64_t final_digest_ = 0;
+  std::unique_ptr<JournalWriter> journal_;
+  std::optional<Journal> replay_;
+  std::size_t replay_next_ = 0;                     ///< the next journal record to apply
+  const JournalRecord* replay_time_ = nullptr;      ///< the last time record applied
+  bool replay_diverged_ = false;
 };
 
 }  // namespace tgf::server

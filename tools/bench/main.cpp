@@ -25,11 +25,11 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -37,6 +37,7 @@
 #include "adm/performance/fleet_loader.h"
 #include "server/server_config.h"
 #include "server/simulation.h"
+#include "server/state_digest.h"
 #include "dis_sink.h"
 #include "tick_plot.h"
 #include "traffic_mix.h"
@@ -69,26 +70,6 @@ double percentile(std::vector<double> v, double q) {
   const auto at = v.begin() + static_cast<std::ptrdiff_t>(std::min(k, v.size() - 1));
   std::nth_element(v.begin(), at, v.end());
   return *at;
-}
-
-// FNV-1a over the bits of every flight's state (fast time is deterministic for a given seed).
-std::uint64_t state_digest(const Simulation& sim) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  const auto mix = [&h](double v) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    for (int b = 0; b < 8; ++b) {
-      h ^= (bits >> (8 * b)) & 0xFFu;
-      h *= 0x100000001b3ull;
-    }
-  };
-  for (const auto& f : sim.flights()) {
-    const auto& x = f->aircraft.state();
-    for (double v : {x.tas_mps, x.gamma_rad, x.psi_rad, x.p_radps, x.phi_rad, x.position.lat_rad,
-                     x.position.lon_rad, x.position.h_m, x.mass_kg})
-      mix(v);
-  }
-  return h;
 }
 
 struct CommandCounts {
@@ -246,7 +227,8 @@ int main(int argc, char** argv) {
                 turning, non_finite);
     // Bit-identity check for optimisations: the same seed and run in fast time must give the
     // same digest before and after a change that claims not to touch the physics.
-    std::printf("state_digest=%016llx\n", static_cast<unsigned long long>(state_digest(sim)));
+    const std::string digest = tgf::server::digest_hex(tgf::server::state_digest(sim.flights()));
+    std::printf("state_digest=%s\n", digest.c_str());
     const auto* dis = sim.dis_counters();
     const double pdus = dis ? static_cast<double>(dis->pdus) : 0.0;
     const double bytes = dis ? static_cast<double>(dis->bytes) : 0.0;
