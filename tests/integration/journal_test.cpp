@@ -1,12 +1,13 @@
 // tgf-server --journal / --replay-journal end to end (issue 14 item 3): a paced run of the
 // default scenario takes pilot commands on the control socket at random instants (PAUSE/OP and
-// RATE among them); its journal, replayed as fast as possible at 1 and at 2 worker threads,
+// RATE among them) and a DIS Stop/Freeze and Start/Resume from an exercise manager; its journal, replayed as fast as possible at 1 and at 2 worker threads,
 // ends with the same state_digest on the last log line, and the DIS PDUs both runs recorded
 // (--record) are byte-identical apart from their timestamps. A journal edited by hand with a
 // bad line is refused with FILE:LINE, and a replay that would load other data or settings says
 // what differs. 127.0.0.1 only; the paced part lasts a few seconds.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "dis/pcap_reader.h"
+#include "dis/simulation_management_pdu.h"
 #include "server_process_support.h"
 
 namespace tgf::itest {
@@ -84,6 +86,36 @@ void expect_same_pdus(const fs::path& a, const fs::path& b) {
     }
 }
 
+/// Sends a Stop/Freeze (or Start/Resume) to site 1 application 1 (the defaults) until it is
+/// acknowledged; false after the deadline.
+bool exercise_control(UdpSocket& manager, std::uint16_t port, bool freeze, std::uint32_t id) {
+  std::array<std::byte, 64> bytes{};
+  std::size_t n = 0;
+  if (freeze) {
+    dis::StopFreezePdu p;
+    p.originating = {42, 7, 0};
+    p.receiving = {1, 1, 0};
+    p.request_id = id;
+    p.reason = 1;
+    n = dis::encode(p, bytes);
+  } else {
+    dis::StartResumePdu p;
+    p.originating = {42, 7, 0};
+    p.receiving = {1, 1, 0};
+    p.request_id = id;
+    n = dis::encode(p, bytes);
+  }
+  const auto deadline = Clock::now() + kLongWait;
+  while (Clock::now() < deadline) {
+    manager.send_to(port, bytes.data(), n);
+    if (auto reply = manager.receive(500ms)) {
+      dis::AcknowledgePdu ack;
+      if (dis::decode(*reply, ack) == dis::DecodeStatus::ok && ack.request_id == id) return true;
+    }
+  }
+  return false;
+}
+
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
@@ -95,6 +127,7 @@ struct JournaledRun {
   TempDir dir;
   DisReceiver dis;
   fs::path journal, pcap;
+  std::uint16_t listen_port = free_udp_port();
   std::string digest, log;
   std::vector<std::string> commands;
 };
@@ -106,7 +139,8 @@ void record(JournaledRun& r) {
   {
     auto args = data_args(r.dis);
     args.insert(args.end(), {"--scenario", kSrc + "/config/scenarios/default.yaml", "--control",
-                             "127.0.0.1:0", "--threads", "2", "--duration", "7", "--journal",
+                             "127.0.0.1:0", "--threads", "2", "--duration", "7", "--dis-listen",
+                             std::to_string(r.listen_port), "--journal",
                              r.journal.string(), "--record", r.pcap.string()});
     ServerProcess server(args, r.dir.path() / "run.log");
     const auto port = server.control_port();
@@ -123,10 +157,16 @@ void record(JournaledRun& r) {
                    "PAUSE",                "SQUAWK EDV515 7000", "OP",
                    "RATE 1",               "VS JBU618 1500",     "IDENT EDV515",
                    "DIRECT DAL401 JFK090020",    "DEL N172SP",         "HDG TST1 45 L"};
+    UdpSocket manager;
     for (const auto& c : r.commands) {
       std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(rng)));
       const std::string reply = control.request(c);
       EXPECT_EQ(reply.rfind("OK", 0), 0u) << c << ": " << reply;
+      if (c.rfind("IDENT", 0) == 0) {  // an exercise manager's freeze between two commands
+        EXPECT_TRUE(exercise_control(manager, r.listen_port, true, 7001));
+        std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(rng)));
+        EXPECT_TRUE(exercise_control(manager, r.listen_port, false, 7002));
+      }
     }
     const auto exit = server.wait_exit();
     r.log = server.log();
@@ -157,6 +197,8 @@ TEST(Journal, APacedRunRecordsItsCommandsWithTheirTicksAndItsClock) {
   }
   EXPECT_NE(j.find(" control OK ALT AAL212 20000\n"), std::string::npos);
   EXPECT_NE(j.find("cmd 0 scenario OK CRE DAL401 "), std::string::npos);
+  EXPECT_NE(j.find(" freeze\n"), std::string::npos);
+  EXPECT_NE(j.find(" resume\n"), std::string::npos);
   // RATE and OP re-anchor the schedule: more than the first tick's time record.
   std::size_t times = 0;
   for (auto at = j.find("\ntime "); at != std::string::npos; at = j.find("\ntime ", at + 1)) ++times;

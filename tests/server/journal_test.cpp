@@ -252,9 +252,11 @@ TEST(JournalConfig, DifferencesNameTheSettingOrInputAndTheJournalLine) {
     ASSERT_NE(found, nullptr) << s.key;
     EXPECT_FALSE(journal_run_local(*found)) << s.key;
   }
-  for (const Setting& t : server_settings())
-    if (journal_key(t) == "threads" || journal_key(t) == "trace.record_pcap")
-      EXPECT_TRUE(journal_run_local(t));
+  for (const Setting& t : server_settings()) {
+    if (journal_key(t) == "threads" || journal_key(t) == "trace.record_pcap") {
+      EXPECT_TRUE(journal_run_local(t)) << journal_key(t);
+    }
+  }
   EXPECT_TRUE(journal_differences(j, journal_header(c)).empty());
 
   ServerConfig adopted = default_server_config();
