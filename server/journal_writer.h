@@ -4,8 +4,8 @@
 /// Every record is flushed as it is written, so a run that crashes or is killed leaves a
 /// journal that replays up to its last record. Records are written only when something happens
 /// (a command, a DIS freeze or resume, a paced tick whose DIS time is not the previous one plus
-/// the step), so the steady tick writes nothing and allocates nothing. A write error is logged
-/// once and the run goes on (the journal is then incomplete; the error says so).
+/// the step), so the steady tick writes nothing, and a time record allocates nothing. A write
+/// error is logged once and the run goes on (the journal is then incomplete; the error says so).
 
 #include <cstdint>
 #include <cstdio>
@@ -41,7 +41,7 @@ class JournalWriter {
 
  private:
   void write_time(std::uint64_t tick, std::int64_t offset_ns, std::int64_t step_ns);
-  void write(const std::string& line);
+  void write(const char* line);
 
   std::string path_;
   std::FILE* file_ = nullptr;
