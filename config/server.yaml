@@ -56,7 +56,12 @@ dis:
   time_reference: absolute
   # UDP port for DIS exercise control in (Start/Resume, Stop/Freeze, answered with Acknowledge); 0 = off; [0, 65535]; --dis-listen
   listen_port: 0
-  listen_address: 0.0.0.0          # Local address of the exercise-control port
+  # Local address of the exercise-control port; loopback unless dis.listen_allow_remote
+  listen_address: 127.0.0.1
+  # Allow a non-loopback exercise-control address (DIS carries no credential: prefer an allow-list); --dis-listen-allow-remote
+  listen_allow_remote: false
+  # Comma-separated IP addresses whose exercise control is heard; empty = any sender; --dis-listen-allow-from
+  listen_allow_from: ""
   # SISO-REF-010 entity type of each ICAO designator (tools/fleet/derive.py writes it)
   entity_types: dis_entity_types.yaml
 
@@ -66,9 +71,17 @@ control:
   port: 5757                       # Control socket port; 0 = any free port; [0, 65535]
   # Shared token clients must send first (AUTH token); required for any non-loopback address; --token
   token: ""
+  # Read the token from this file's first line (unlike --token, not shown in /proc/PID/cmdline); TGF_TOKEN in the environment is the other way; --token-file
+  # token_file: control.token
   # Allow a non-loopback control address without a token (not recommended); --allow-remote-without-token
   allow_remote_without_token: false
   max_sessions: 64                 # Control connections served at once; [1, 10000]
+  # Of max_sessions, slots only a loopback client gets (the local operator's); [0, 9999]
+  loopback_reserved: 1
+  # Close a control session that sends nothing for this long; 0 = never; [0, 86400]; --idle-timeout
+  idle_timeout_s: 300
+  # Close a control session whose replies wait this long to be read [s]; [0.1, 3600]
+  write_timeout_s: 10
 
 logging:
   # Log level; trace, debug, info, warn, error, critical, off; --log-level

@@ -6,10 +6,8 @@
 ///
 /// Copy-major order: copy 0 of every entity, then copy 1 of every entity, ..., so two copies of
 /// one entity are a whole round apart and a loss burst does not take them all. Sends are evenly
-/// spaced at rate_per_s (each send is one entity's ESPDU and its IFF PDU). Server hook:
-///   const dis::DeactivationSchedule plan(flights_.size(), kDeactivateRepeats);
-///   for (std::size_t k = 0; k < plan.size(); ++k) {
-///     sleep_until(start + plan.at_s(k)); send copy of flights_[plan.entity(k)]; }
+/// spaced at rate_per_s (each send is one entity's ESPDU and its IFF PDU). Used by
+/// server/dis_output.cpp (DisOutput::deactivate_all) at the end of a run.
 /// Proven by tests/dis/deactivation_schedule_test.cpp.
 
 #include <cstddef>

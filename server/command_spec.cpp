@@ -321,7 +321,10 @@ constexpr std::array kTable = {
     .example = "RATE 2"}),
   declare<&commands::status>({
     .verb = "STATUS", .group = "Simulation",
-    .help = "Report simulation time, rate, run state, aircraft count and tick statistics.",
+    .help = "Report simulation time, rate, run state, aircraft count and tick statistics; "
+            "with the control socket also its sessions (open/max, refused busy, closed idle, "
+            "closed by the write deadline, failed AUTHs). Answered within a few tens of ms at "
+            "any pace, as every command is.",
     .example = "STATUS"}),
   // --- session -------------------------------------------------------------------------------
   declare<&commands::help>({
@@ -339,8 +342,9 @@ constexpr std::array kTable = {
     .verb = "AUTH", .group = "Session",
     .args = {arg<&Authenticate::token>("token", A::token)},
     .help = "Authenticate with the server's shared token; required before any other command "
-            "when the server has one.",
-    .example = "AUTH s3cret"}),
+            "when the server has one. A wrong token closes the session and is logged; after it "
+            "every AUTH from that address waits 100 ms, doubling per failure up to 30 s.",
+    .example = "AUTH 3f9c1a7e5b2d8c4a"}),
   declare<&commands::quit>({
     .verb = "QUIT", .aliases = {"BYE", "EXIT"}, .group = "Session",
     .help = "Close this session, after the replies still due have been sent.",

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
 
@@ -17,15 +18,20 @@ using Clock = std::chrono::steady_clock;
 
 ControlSession::ControlSession(asio::ip::tcp::socket socket, const SessionLimits& limits,
                                CommandQueue& queue, std::shared_ptr<DeliveryGate> gate,
-                               OnClosed on_closed)
+                               std::shared_ptr<SessionShared> shared, OnClosed on_closed)
     : socket_(std::move(socket)),
       timer_(socket_.get_executor()),
       limits_(limits),
       queue_(queue),
       gate_(std::move(gate)),
+      shared_(std::move(shared)),
       on_closed_(std::move(on_closed)),
       splitter_(limits.max_line_bytes),
-      authenticated_(limits.token.empty()) {}
+      authenticated_(limits.token.empty()) {
+  boost::system::error_code ec;
+  const auto ep = socket_.remote_endpoint(ec);
+  peer_ = ec ? std::string("unknown") : ep.address().to_string();
+}
 
 void ControlSession::start() {
   asio::post(socket_.get_executor(), [self = shared_from_this()] {
@@ -48,7 +54,7 @@ void ControlSession::refuse(Reply reply) {
 }
 
 bool ControlSession::can_read() const {
-  return !closed_ && !quitting_ && slots_.size() < limits_.max_pending &&
+  return !closed_ && !quitting_ && !deferred_auth_ && slots_.size() < limits_.max_pending &&
          out_.size() < limits_.max_output_bytes;
 }
 
@@ -104,10 +110,17 @@ void ControlSession::handle_command(Command&& command) {
   }
   const CommandSpec& spec = spec_of(command);
   if (spec.scope == Scope::session) {
-    const bool was_authenticated = authenticated_;
-    SessionContext ctx{format_, authenticated_, quitting_, limits_.token};
-    answer_now(spec.session(command, ctx));
-    if (authenticated_ != was_authenticated) arm_timer();  // the AUTH deadline is gone
+    if (std::holds_alternative<Authenticate>(command) && !limits_.token.empty()) {
+      const auto now = Clock::now();
+      const auto at = shared_->throttle.admit(peer_, now);
+      if (at > now) {  // this address failed before: judged after its back-off
+        deferred_auth_ = std::move(command);
+        auth_at_ = at;
+        arm_timer();
+        return;
+      }
+    }
+    answer_session_command(command);
     return;
   }
   const std::uint64_t id = front_id_ + slots_.size();
@@ -125,6 +138,24 @@ void ControlSession::handle_command(Command&& command) {
   if (!queue_.post(std::move(command), std::move(on_reply))) {
     fill(id, format, busy_reply(queue_));
   }
+}
+
+void ControlSession::answer_session_command(const Command& command) {
+  const bool was_authenticated = authenticated_;
+  SessionContext ctx{format_, authenticated_, quitting_, limits_.token};
+  answer_now(spec_of(command).session(command, ctx));
+  if (std::holds_alternative<Authenticate>(command) && !limits_.token.empty()) {
+    if (authenticated_) {
+      shared_->throttle.success(peer_);
+    } else {
+      const std::uint32_t n = shared_->throttle.failure(peer_, Clock::now());
+      ++shared_->stats.auth_failures;
+      // One line per failure: the back-off bounds them to a few per address and minute.
+      spdlog::warn("control: wrong AUTH token from {} ({} in a row; its next attempt waits {} ms)",
+                   peer_, n, shared_->throttle.backoff(n).count());
+    }
+  }
+  if (authenticated_ != was_authenticated) arm_timer();  // the AUTH deadline is gone
 }
 
 void ControlSession::answer_now(const Reply& reply) {
@@ -179,8 +210,9 @@ void ControlSession::do_write() {
 void ControlSession::arm_timer() {
   if (closed_) return;
   auto deadline = Clock::time_point::max();
-  const bool awaiting_auth = !authenticated_ && !quitting_;
+  const bool awaiting_auth = !authenticated_ && !quitting_ && !deferred_auth_;
   if (awaiting_auth) deadline = std::min(deadline, started_ + limits_.auth_timeout);
+  if (deferred_auth_) deadline = std::min(deadline, auth_at_);
   if (writing_) deadline = std::min(deadline, write_started_ + limits_.write_timeout);
   if (limits_.idle_timeout.count() > 0) {
     deadline = std::min(deadline, last_input_ + limits_.idle_timeout);
@@ -194,9 +226,27 @@ void ControlSession::arm_timer() {
 void ControlSession::on_timer() {
   if (closed_) return;
   const auto now = Clock::now();
-  const bool auth_late = !authenticated_ && !quitting_ && now >= started_ + limits_.auth_timeout;
+  if (deferred_auth_ && now >= auth_at_) {  // its back-off is over: judge it now
+    const Command command = std::move(*deferred_auth_);
+    deferred_auth_.reset();
+    answer_session_command(command);
+    arm_timer();
+    do_read();
+    return;
+  }
+  // An AUTH sent in time but held back by its back-off is not late.
+  const bool auth_late = !authenticated_ && !quitting_ && !deferred_auth_ &&
+                         now >= started_ + limits_.auth_timeout;
   const bool write_late = writing_ && now >= write_started_ + limits_.write_timeout;
-  const bool idle = limits_.idle_timeout.count() > 0 && now >= last_input_ + limits_.idle_timeout;
+  const bool idle = limits_.idle_timeout.count() > 0 && !deferred_auth_ &&
+                    now >= last_input_ + limits_.idle_timeout;
+  if (write_late) {
+    ++shared_->stats.closed_write;
+  } else if (auth_late) {
+    ++shared_->stats.auth_failures;
+  } else if (idle) {
+    ++shared_->stats.closed_idle;
+  }
   if (auth_late && !write_late) {
     quitting_ = true;  // say why, then close (the write deadline still applies)
     answer_now(Reply::error(ErrorCode::auth, fmt::format("no AUTH within {} ms; closing",

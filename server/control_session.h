@@ -16,9 +16,11 @@
 ///     back-pressure: a flooding client waits, nothing is dropped, memory stays bounded);
 ///   - the shared CommandQueue full: ERR BUSY (its reject_new policy);
 ///   - with a token: only AUTH and QUIT before authentication, a wrong token closes the
-///     session, and no AUTH within auth_timeout closes it;
+///     session (logged), and no AUTH within auth_timeout closes it; an AUTH from an address
+///     with failures behind it is judged only after its back-off (auth_throttle.h), reading
+///     paused meanwhile;
 ///   - a write that does not finish within write_timeout (a client that never reads) closes it;
-///   - optional idle_timeout.
+///   - idle_timeout (default 300 s; 0: none) closes a session that sends nothing.
 /// Lifetime: shared_ptr (enable_shared_from_this); every pending operation holds `self`, and
 /// after close() nothing new starts, so the object goes away once the last handler returns.
 /// Tested in tests/server/control_server_test.cpp over real loopback sockets.
@@ -30,15 +32,18 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
 
+#include "server/auth_throttle.h"
 #include "server/command_queue.h"
 #include "server/line_splitter.h"
 #include "server/reply.h"
+#include "server/session_stats.h"
 
 namespace tgf::server {
 
@@ -49,8 +54,17 @@ struct SessionLimits {
   std::size_t max_output_bytes = 1 << 16;           ///< unsent reply bytes before reading pauses
   std::chrono::milliseconds auth_timeout{10'000};   ///< time to send AUTH when a token is set
   std::chrono::milliseconds write_timeout{10'000};  ///< longest a write may take
-  std::chrono::milliseconds idle_timeout{0};  ///< close after this long without input; 0: never
-  std::string token;                          ///< shared secret; empty: no AUTH needed
+  /// Close after this long without input; 0: never. [PROPOSED] 300 s (issue 13 item 2: "a few
+  /// minutes"; a pilot position sends at least a query that often, idle clients free the slot).
+  std::chrono::milliseconds idle_timeout{300'000};
+  std::string token;  ///< shared secret; empty: no AUTH needed
+};
+
+/// What every session of one server shares: the AUTH back-off per address and the counters
+/// STATUS reports.
+struct SessionShared {
+  AuthThrottle throttle;
+  SessionStats stats;
 };
 
 /// Lets replies reach sessions only while the server (and its io_context) exists: the
@@ -66,7 +80,8 @@ class ControlSession : public std::enable_shared_from_this<ControlSession> {
 
   /// @param socket connected socket whose executor is this session's strand
   ControlSession(boost::asio::ip::tcp::socket socket, const SessionLimits& limits,
-                 CommandQueue& queue, std::shared_ptr<DeliveryGate> gate, OnClosed on_closed);
+                 CommandQueue& queue, std::shared_ptr<DeliveryGate> gate,
+                 std::shared_ptr<SessionShared> shared, OnClosed on_closed);
   ControlSession(const ControlSession&) = delete;
   ControlSession& operator=(const ControlSession&) = delete;
 
@@ -87,6 +102,7 @@ class ControlSession : public std::enable_shared_from_this<ControlSession> {
   void process_input();
   void handle_line(std::string_view line);
   void handle_command(Command&& command);
+  void answer_session_command(const Command& command);
   void answer_now(const Reply& reply);
   void fill(std::uint64_t id, ReplyFormat format, const Reply& reply);
   void flush();
@@ -101,7 +117,9 @@ class ControlSession : public std::enable_shared_from_this<ControlSession> {
   const SessionLimits& limits_;
   CommandQueue& queue_;
   std::shared_ptr<DeliveryGate> gate_;
+  std::shared_ptr<SessionShared> shared_;
   OnClosed on_closed_;
+  std::string peer_;  ///< the client's IP address
 
   LineSplitter splitter_;
   std::array<char, 4096> read_buf_{};
@@ -119,7 +137,8 @@ class ControlSession : public std::enable_shared_from_this<ControlSession> {
   bool authenticated_ = false;
   bool quitting_ = false;  ///< QUIT seen: close once the replies are written
   bool closed_ = false;
-  std::chrono::steady_clock::time_point started_, last_input_, write_started_;
+  std::optional<Command> deferred_auth_;  ///< an AUTH waiting for its address's back-off
+  std::chrono::steady_clock::time_point started_, last_input_, write_started_, auth_at_;
 };
 
 }  // namespace tgf::server

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <thread>
 
 #include "adm/dynamics/derived_state.h"
 #include "core/units.h"
@@ -110,23 +111,65 @@ TrafficDelta DisOutput::send() {
     buf.bytes.clear();
     buf.pdus.clear();
   }
+  for (auto& p : pending_) {  // one more copy of each final PDU per tick
+    publish(p.pdus);
+    --p.copies_left;
+  }
+  std::erase_if(pending_, [](const PendingDeactivation& p) { return p.copies_left <= 0; });
   publisher_->flush();
   const auto& after = publisher_->counters();
   return {after.pdus - before.pdus, after.bytes - before.bytes,
           after.send_errors - before.send_errors};
 }
 
+void DisOutput::publish(const dis::EntityPdus& pdus) {
+  if (pdus.espdu_size) publisher_->publish({pdus.espdu.data(), pdus.espdu_size});
+  if (pdus.iff_size) publisher_->publish({pdus.iff.data(), pdus.iff_size});
+}
+
 void DisOutput::deactivate(Flight& f, const dynamics::Environment& env, const FrameContext& ctx,
                            double t, double past_hour_s) {
   if (!publisher_) return;
-  dis::EntityPdus pdus;
-  // dis.md 3: the final PDU is sent a few times, since UDP may lose one.
-  for (int repeat = 0; repeat < kDeactivateRepeats; ++repeat) {
-    f.dis.deactivate(frame_of(f, env, ctx), t, past_hour_s, pdus);
-    if (pdus.espdu_size) publisher_->publish({pdus.espdu.data(), pdus.espdu_size});
-    if (pdus.iff_size) publisher_->publish({pdus.iff.data(), pdus.iff_size});
-  }
+  // dis.md 3: the final PDU is sent a few times, since UDP may lose one; the copies go out one
+  // per tick, so a loss burst does not take them all.
+  PendingDeactivation p;
+  p.copies_left = kDeactivateRepeats - 1;
+  f.dis.deactivate(frame_of(f, env, ctx), t, past_hour_s, p.pdus);
+  publish(p.pdus);
   publisher_->flush();
+  if (p.copies_left > 0) pending_.push_back(p);
+}
+
+void DisOutput::deactivate_all(const std::vector<std::unique_ptr<Flight>>& flights,
+                               const dynamics::Environment& env, const FrameContext& ctx,
+                               double t, double past_hour_s, double rate_per_s) {
+  if (!publisher_) return;
+  for (const auto& p : pending_)
+    for (int i = 0; i < p.copies_left; ++i) publish(p.pdus);
+  pending_.clear();
+  publisher_->flush();
+  std::vector<dis::EntityPdus> finals(flights.size());
+  for (std::size_t i = 0; i < flights.size(); ++i)
+    flights[i]->dis.deactivate(frame_of(*flights[i], env, ctx), t, past_hour_s, finals[i]);
+  const dis::DeactivationSchedule plan(flights.size(), kDeactivateRepeats, rate_per_s);
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto due = [&](std::size_t k) {
+    return start + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(plan.at_s(k)));
+  };
+  for (std::size_t k = 0; k < plan.size();) {
+    std::this_thread::sleep_until(due(k));
+    for (const auto now = Clock::now(); k < plan.size() && due(k) <= now; ++k)
+      publish(finals[plan.entity(k)]);
+    publisher_->flush();  // what is due goes out now, bundled as the settings say
+  }
+}
+
+std::size_t DisOutput::pending_deactivations() const {
+  std::size_t n = 0;
+  for (const auto& p : pending_) n += static_cast<std::size_t>(p.copies_left);
+  return n;
 }
 
 const dis::PublisherCounters* DisOutput::counters() const {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "adm/dynamics/environment.h"
+#include "dis/deactivation_schedule.h"
 #include "dis/entity_updater.h"
 #include "dis/pcap_writer.h"
 #include "dis/udp_publisher.h"
@@ -64,9 +65,20 @@ class DisOutput {
               const FrameContext& ctx, double t, double past_hour_s);
   /// After the tick: sends every buffered PDU and clears the buffers.
   TrafficDelta send();
-  /// The flight's final, deactivated PDUs (sent a few times, dis.md 3), sent at once.
+  /// The flight's final, deactivated PDUs (sent a few times, dis.md 3; DEL): the first copy at
+  /// once, the others one per following send(), so a DEL of many flights is spread over ticks.
+  /// Between ticks (allocates the pending copy).
   void deactivate(Flight& f, const dynamics::Environment& env, const FrameContext& ctx, double t,
                   double past_hour_s);
+  /// At the end of a run: the copies still pending from deactivate(), then every flight's final
+  /// PDUs, the copies in dis::DeactivationSchedule order (copy-major) and spread in wall time at
+  /// `rate_per_s` entity sends per second, so receivers' socket buffers keep up (issue 13).
+  /// Blocks for the schedule's duration (2,000 flights: 1.5 s at the default rate).
+  void deactivate_all(const std::vector<std::unique_ptr<Flight>>& flights,
+                      const dynamics::Environment& env, const FrameContext& ctx, double t,
+                      double past_hour_s, double rate_per_s = dis::kDeactivationRatePerS);
+  /// Copies of final PDUs that deactivate() has still to send.
+  std::size_t pending_deactivations() const;
 
   /// The SISO-REF-010 type a new flight of this aircraft type is published with: the table's
   /// (config/dis_entity_types.yaml), else the generic type of its class (dis_entity_types.h).
@@ -86,7 +98,15 @@ class DisOutput {
     dis::EntityPdus scratch;
   };
 
+  /// A deactivated flight's final PDUs and how many more times send() sends them.
+  struct PendingDeactivation {
+    dis::EntityPdus pdus;
+    int copies_left = 0;
+  };
+  void publish(const dis::EntityPdus& pdus);
+
   std::vector<WorkerBuffer> buffers_;
+  std::vector<PendingDeactivation> pending_;
   std::unique_ptr<dis::PcapWriter> recorder_;  // declared first: the publisher points at it
   std::unique_ptr<dis::UdpPublisher> publisher_;
   DisEntityTypes entity_types_;

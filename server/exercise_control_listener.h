@@ -6,6 +6,11 @@
 /// returns nothing. Each datagram is acknowledged at once, to its sender. Besides the control
 /// server, the only part of the server that knows sockets. Tested alone in
 /// tests/server/exercise_control_listener_test.cpp (over loopback).
+///
+/// Security (issue 13 item 7): exercise control carries no credential, so the socket is on
+/// loopback by default and any other address is refused unless allow_remote is set; with an
+/// allow-list only those senders are heard (the others are dropped unanswered and counted). The
+/// port is bound exclusively: a second listener on it fails instead of sharing the datagrams.
 
 #include <array>
 #include <cstddef>
@@ -13,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dis/exercise_control.h"
 #include "dis/timestamp.h"
@@ -20,8 +26,10 @@
 namespace tgf::server {
 
 struct ExerciseControlListenerConfig {
-  std::string address = "0.0.0.0";
+  std::string address = "127.0.0.1";
   std::uint16_t port = 0;  ///< 0: an ephemeral port (local_port() tells which)
+  bool allow_remote = false;                 ///< permit a non-loopback address
+  std::vector<std::string> allowed_senders;  ///< IP addresses heard; empty: every sender
   dis::ExerciseControlConfig control;  ///< who we are: version, exercise, site, application
   dis::TimeReference time_reference = dis::TimeReference::absolute;  ///< of the Acknowledge
 };
@@ -46,6 +54,10 @@ class ExerciseControlListener {
 
   std::uint16_t local_port() const;
   const dis::ExerciseControlCounters& counters() const { return control_.counters(); }
+  /// Datagrams dropped because their sender is not on the allow-list.
+  std::uint64_t refused_senders() const { return refused_senders_; }
+  /// The last sender refused ("" if none).
+  std::string last_refused_sender() const;
 
  private:
   struct Socket;  // the Boost.Asio socket and its io_context
@@ -53,6 +65,7 @@ class ExerciseControlListener {
   dis::ExerciseControl control_;
   dis::TimeReference time_reference_;
   std::array<std::byte, 8192> buffer_{};
+  std::uint64_t refused_senders_ = 0;
 };
 
 }  // namespace tgf::server

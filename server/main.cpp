@@ -7,11 +7,16 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
+
+#include <array>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -26,10 +31,72 @@
 #include "server/type_standins.h"
 
 namespace {
-tgf::server::Simulation* g_simulation = nullptr;
-extern "C" void on_signal(int) {
-  if (g_simulation) g_simulation->stop();  // one relaxed atomic store: async-signal-safe
+// Every terminating signal that can be caught ends the run the clean way (issue 13 item 6):
+// the run stops after its tick and every aircraft is deactivated on the wire; during loading
+// the load phase under way finishes and the run stops before its first tick.
+constexpr std::array kStopSignals{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+std::atomic<tgf::server::Simulation*> g_simulation{nullptr};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<tgf::server::Simulation*>::is_always_lock_free);
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+  // Lock-free atomic load and one relaxed atomic store: async-signal-safe.
+  if (auto* sim = g_simulation.load()) sim->stop();
 }
+
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : kStopSignals) {
+    sigaction(sig, &sa, nullptr);
+    sigaddset(&set, sig);
+  }
+  // A parent may have blocked them (the mask is inherited across exec): a signal pending since
+  // then is handled now, and none is held back for the rest of the run.
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+}
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGHUP: return "SIGHUP";
+    case SIGINT: return "SIGINT";
+    case SIGQUIT: return "SIGQUIT";
+    case SIGTERM: return "SIGTERM";
+    default: return "a signal";
+  }
+}
+
+/// Blanks the value of --token in argv, so /proc/PID/cmdline and ps no longer show it (as the
+/// MySQL client does with its password); true when there was one. Only a short window after
+/// exec remains: --token-file and TGF_TOKEN have none.
+bool blank_token_argument(int argc, char** argv) {
+  bool found = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    char* value = nullptr;
+    if (a == "--token" && i + 1 < argc) value = argv[++i];
+    else if (a.starts_with("--token=")) value = argv[i] + 8;
+    if (!value) continue;
+    for (char* c = value; *c; ++c) *c = 'x';
+    found = true;
+  }
+  return found;
+}
+
+/// Clears g_simulation when the simulation goes, however main leaves its scope.
+struct SignalTarget {
+  explicit SignalTarget(tgf::server::Simulation& sim) {
+    g_simulation.store(&sim);
+    if (g_signal) sim.stop();  // came before the simulation existed
+  }
+  ~SignalTarget() { g_simulation.store(nullptr); }
+  SignalTarget(const SignalTarget&) = delete;
+  SignalTarget& operator=(const SignalTarget&) = delete;
+};
 
 std::shared_ptr<tgf::perf::TypeCatalog> load_types(const tgf::server::ServerConfig& c,
                                                    bool standins) {
@@ -121,7 +188,9 @@ int main(int argc, char** argv) {
                "Print config/server.yaml as generated from the settings table, and exit");
   app.add_flag("--print-options-markdown", print_markdown,
                "Print README's option table as generated from the settings table, and exit");
+  install_stop_signals();
   CLI11_PARSE(app, argc, argv);
+  const bool token_on_command_line = blank_token_argument(argc, argv);
   if (print_yaml || print_markdown) {
     std::cout << (print_yaml ? server_yaml_text() : options_markdown());
     return 0;
@@ -132,23 +201,29 @@ int main(int argc, char** argv) {
     load_server_config_file(
         config_file.empty() ? config_dir / "server.yaml" : std::filesystem::path(config_file), cfg);
     for (const auto& [setting, value] : given) setting->set(cfg, value);
+    resolve_token(cfg, std::getenv("TGF_TOKEN"));
     if (cfg.scenario.empty()) cfg.scenario = config_dir / "scenarios" / "default.yaml";
     if (cfg.sim.as_fast_as_possible && !cfg.sim.duration_s)
       std::cerr << "tgf-server: --fast-time without --duration runs until stopped\n";
 
     setup_logging(cfg);
+    if (token_on_command_line)
+      spdlog::warn("--token on the command line is visible to other users until blanked; "
+                   "prefer --token-file FILE or TGF_TOKEN");
     auto types = load_types(cfg, cfg.unknown_type == "standin");
     const auto global =
         apply_bank_limits(cfg, cfg.bada_dir.empty() ? tgf::perf::GlobalParams{}
                                                     : tgf::perf::load_bada_globals(cfg.bada_dir));
     Simulation sim(cfg.sim, types, global);
-    sim.load(load_scenario_file(cfg.scenario, cfg.strict_scenario));
+    const SignalTarget signal_target(sim);
+    if (!g_signal) sim.load(load_scenario_file(cfg.scenario, cfg.strict_scenario));
     sim.set_resumable(cfg.control_enabled);
 
     std::unique_ptr<ControlServer> control;
-    if (cfg.control_enabled) {
+    if (cfg.control_enabled && !g_signal) {
       control = std::make_unique<ControlServer>(cfg.control, sim.commands());
       control->start();
+      sim.set_session_stats(control->session_stats());
       spdlog::info("control socket on {}:{}{}", cfg.control.address, control->port(),
                    cfg.control.session.token.empty() ? "" : " (token required)");
     }
@@ -160,11 +235,10 @@ int main(int argc, char** argv) {
                  cfg.sim.as_fast_as_possible ? std::string("as fast as possible")
                                              : fmt::format("at {}x real time", cfg.sim.speed));
 
-    g_simulation = &sim;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    if (g_signal)
+      spdlog::warn("{} during loading: stopping before the first tick", signal_name(g_signal));
     sim.run();  // returns on a signal or at --duration; sends the deactivated PDUs
-    g_simulation = nullptr;
+    if (g_signal) spdlog::info("stopped by {}", signal_name(g_signal));
     if (control) control->stop();
     spdlog::info("tgf-server: clean stop");
     return 0;

@@ -5,9 +5,11 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 
 #include "server/dis_output.h"
 #include "server/pacer.h"
+#include "server/session_stats.h"
 #include "server/tick_stats.h"
 
 namespace tgf::server {
@@ -53,6 +55,8 @@ struct RunState {
   bool paused = false;      ///< PAUSE
   bool dis_frozen = false;  ///< DIS Stop/Freeze
   Clock::time_point start_wall, last_stats_wall;
+  /// The control server's session counters for STATUS (null: no control socket).
+  std::shared_ptr<const SessionStats> sessions;
 };
 
 }  // namespace tgf::server

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -97,6 +98,44 @@ perf::GlobalParams apply_bank_limits(const ServerConfig& c, perf::GlobalParams g
   if (g.bank_nom_other_rad > g.bank_max_other_rad || g.bank_nom_to_ld_rad > g.bank_max_to_ld_rad)
     throw Error("bank_limits: a nominal bank angle exceeds its maximum");
   return g;
+}
+
+namespace {
+// A token file holds one line; anything longer than this is not one. [PROPOSED] 4 KiB.
+constexpr std::uintmax_t kMaxTokenFileBytes = 4096;
+
+std::string read_token_file(const std::filesystem::path& path) {
+  const std::string where = "control.token_file " + path.string() + ": ";
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw Error(where + "cannot open it");
+  if (!std::filesystem::is_regular_file(status)) throw Error(where + "not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxTokenFileBytes)
+    throw Error(where + "larger than " + std::to_string(kMaxTokenFileBytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(where + "cannot open it");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One line, its terminator optional (LF or CRLF).
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  if (text.empty()) throw Error(where + "empty");
+  if (text.find_first_of("\r\n") != std::string::npos)
+    throw Error(where + "more than one line (the token is the whole first line)");
+  return text;
+}
+}  // namespace
+
+void resolve_token(ServerConfig& config, const char* env_token) {
+  std::string& token = config.control.session.token;
+  if (!config.token_file.empty()) {
+    if (!token.empty())
+      throw Error("control: both a token (control.token, --token) and a token file "
+                  "(control.token_file, --token-file); give one");
+    token = read_token_file(config.token_file);
+  } else if (token.empty() && env_token && *env_token) {
+    token = env_token;
+  }
 }
 
 void load_server_config_file(const std::filesystem::path& path, ServerConfig& config) {

@@ -25,6 +25,8 @@ struct ServerConfig {
   std::filesystem::path bada_dir;   ///< optional BADA 3 directory (types added to the fleet)
   /// Bank limits of the lateral law per flight phase (seed 7; BADA GPF values unless set) [rad].
   std::optional<double> bank_nominal_rad, bank_max_rad, bank_nominal_to_ld_rad, bank_max_to_ld_rad;
+  /// The control token's file (first line), instead of control.token; empty: none.
+  std::filesystem::path token_file;
   std::string log_level = "info";
   std::filesystem::path log_file;  ///< empty: console only
 };
@@ -37,6 +39,10 @@ void apply_server_config(std::string_view yaml_text, std::string_view source,
 /// The global parameters with the config's bank-limit overrides applied; throws tgf::Error when
 /// a nominal bank exceeds its maximum.
 perf::GlobalParams apply_bank_limits(const ServerConfig& config, perf::GlobalParams g);
+/// Settles the control token: control.token (--token), else control.token_file's first line,
+/// else `env_token` (TGF_TOKEN) when given and not empty. Both a token and a token file is an
+/// error; a token file that is not a small regular file of one line is an error naming it.
+void resolve_token(ServerConfig& config, const char* env_token);
 /// Reads and applies a YAML config file.
 void load_server_config_file(const std::filesystem::path& path, ServerConfig& config);
 /// Splits HOST:PORT; false with `why` ("port '99999' is not 0..65535") when it is not one.

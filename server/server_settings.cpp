@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/units.h"
 #include "core/yaml_reader.h"
@@ -40,6 +43,27 @@ U as(const V& v) {
 void endpoint(const V& v, std::string& host, std::uint16_t& port) {
   std::string why;
   split_endpoint(str(v), host, port, why);  // validated by parse_setting
+}
+std::chrono::milliseconds millis(double s) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(s * 1000.0)));
+}
+std::string seconds_text(std::chrono::milliseconds ms) {
+  return num_text(static_cast<double>(ms.count()) / 1000.0);
+}
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream is(text);
+  while (std::getline(is, item, ',')) {
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
+  }
+  return out;
+}
+std::string join_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ",") + i;
+  return out;
 }
 std::string optional_deg(const std::optional<double>& rad) {
   return rad ? num_text(units::rad_to_deg(*rad)) : std::string();
@@ -211,9 +235,20 @@ const std::array kSettings = std::to_array<Setting>({
      .set = [](ServerConfig& c, const V& v) { c.sim.dis_listen_port = as<std::uint16_t>(v); },
      .get = [](const ServerConfig& c) { return int_text(c.sim.dis_listen_port); }},
     {.name = "dis-listen address", .yaml = "dis.listen_address", .type = T::text,
-     .help = "Local address of the exercise-control port",
+     .help = "Local address of the exercise-control port; loopback unless dis.listen_allow_remote",
      .set = [](ServerConfig& c, const V& v) { c.sim.dis_listen_address = str(v); },
      .get = [](const ServerConfig& c) { return c.sim.dis_listen_address; }},
+    {.name = "dis-listen-allow-remote", .yaml = "dis.listen_allow_remote",
+     .flag = "--dis-listen-allow-remote", .type = T::boolean,
+     .help = "Allow a non-loopback exercise-control address (DIS carries no credential: "
+             "prefer an allow-list)",
+     .set = [](ServerConfig& c, const V& v) { c.sim.dis_listen_allow_remote = yes(v); },
+     .get = [](const ServerConfig& c) { return bool_text(c.sim.dis_listen_allow_remote); }},
+    {.name = "dis-listen-allow-from", .yaml = "dis.listen_allow_from",
+     .flag = "--dis-listen-allow-from", .value_name = "ADDRS", .type = T::text,
+     .help = "Comma-separated IP addresses whose exercise control is heard; empty = any sender",
+     .set = [](ServerConfig& c, const V& v) { c.sim.dis_listen_allow_from = split_list(str(v)); },
+     .get = [](const ServerConfig& c) { return join_list(c.sim.dis_listen_allow_from); }},
     {.name = "dis entity types", .yaml = "dis.entity_types", .type = T::path,
      .help = "SISO-REF-010 entity type of each ICAO designator (tools/fleet/derive.py writes it)",
      .shown_default = "config/dis_entity_types.yaml", .example = "dis_entity_types.yaml",
@@ -238,6 +273,13 @@ const std::array kSettings = std::to_array<Setting>({
              "address",
      .set = [](ServerConfig& c, const V& v) { c.control.session.token = str(v); },
      .get = [](const ServerConfig& c) { return c.control.session.token; }},
+    {.name = "token-file", .yaml = "control.token_file", .flag = "--token-file",
+     .value_name = "FILE", .type = T::path,
+     .help = "Read the token from this file's first line (unlike --token, not shown in "
+             "/proc/PID/cmdline); TGF_TOKEN in the environment is the other way",
+     .shown_default = "none", .example = "control.token",
+     .set = [](ServerConfig& c, const V& v) { c.token_file = str(v); },
+     .get = [](const ServerConfig& c) { return c.token_file.string(); }},
     {.name = "allow-remote-without-token", .yaml = "control.allow_remote_without_token",
      .flag = "--allow-remote-without-token", .type = T::boolean,
      .help = "Allow a non-loopback control address without a token (not recommended)",
@@ -247,6 +289,21 @@ const std::array kSettings = std::to_array<Setting>({
      .hi = 10000, .help = "Control connections served at once",
      .set = [](ServerConfig& c, const V& v) { c.control.max_sessions = as<std::size_t>(v); },
      .get = [](const ServerConfig& c) { return int_text(static_cast<std::int64_t>(c.control.max_sessions)); }},
+    {.name = "loopback reserved sessions", .yaml = "control.loopback_reserved", .type = T::integer,
+     .lo = 0, .hi = 9999,
+     .help = "Of max_sessions, slots only a loopback client gets (the local operator's)",
+     .set = [](ServerConfig& c, const V& v) { c.control.loopback_reserved = as<std::size_t>(v); },
+     .get = [](const ServerConfig& c) { return int_text(static_cast<std::int64_t>(c.control.loopback_reserved)); }},
+    {.name = "idle-timeout", .yaml = "control.idle_timeout_s", .flag = "--idle-timeout",
+     .value_name = "SECONDS", .type = T::number, .lo = 0.0, .hi = 86400.0,
+     .help = "Close a control session that sends nothing for this long; 0 = never",
+     .set = [](ServerConfig& c, const V& v) { c.control.session.idle_timeout = millis(num(v)); },
+     .get = [](const ServerConfig& c) { return seconds_text(c.control.session.idle_timeout); }},
+    {.name = "write timeout", .yaml = "control.write_timeout_s", .type = T::number, .lo = 0.1,
+     .hi = 3600.0,
+     .help = "Close a control session whose replies wait this long to be read [s]",
+     .set = [](ServerConfig& c, const V& v) { c.control.session.write_timeout = millis(num(v)); },
+     .get = [](const ServerConfig& c) { return seconds_text(c.control.session.write_timeout); }},
 
     {.name = "log-level", .yaml = "logging.level", .flag = "--log-level", .value_name = "LEVEL",
      .type = T::choice, .choices = kLogLevels, .help = "Log level",

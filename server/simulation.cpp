@@ -14,6 +14,9 @@ namespace {
 // Flights per work item handed to a worker (dynamic balance; large enough to amortise the
 // atomic fetch, small enough to even out route-capture or turn costs).
 constexpr std::size_t kChunk = 64;
+// Longest wall time a queued command waits between two slow ticks. [PROPOSED] 20 ms: a fifth of
+// the 100 ms answer time issue 13 asks for, and 50 cheap wake-ups a second.
+constexpr std::chrono::milliseconds kCommandSlice{20};
 
 Pacer::Config pacer_config(const SimulationConfig& c) {
   return {.dt_s = c.dt_s,
@@ -49,6 +52,8 @@ Simulation::Simulation(const SimulationConfig& config,
     listener_ = std::make_unique<ExerciseControlListener>(ExerciseControlListenerConfig{
         .address = config_.dis_listen_address,
         .port = config_.dis_listen_port,
+        .allow_remote = config_.dis_listen_allow_remote,
+        .allowed_senders = config_.dis_listen_allow_from,
         .control = {.version = static_cast<std::uint8_t>(config_.dis.version),
                     .exercise_id = config_.dis.exercise_id,
                     .site = config_.dis.site,
@@ -108,16 +113,41 @@ void Simulation::apply_due_scenario_commands() {
 
 void Simulation::poll_exercise_control() {
   if (!listener_) return;
+  const auto now = Clock::now();
   while (const auto r = listener_->receive()) {
-    if (r->action == dis::ControlAction::freeze && !run_.dis_frozen) {
+    const bool freeze = r->action == dis::ControlAction::freeze;
+    if (freeze && !run_.dis_frozen) {
       run_.dis_frozen = true;
-      spdlog::info("DIS Stop/Freeze from {}: simulation frozen", r->from);
     } else if (r->action == dis::ControlAction::resume && run_.dis_frozen) {
       run_.dis_frozen = false;
-      run_.pacer.reanchor(Clock::now());
-      spdlog::info("DIS Start/Resume from {}: simulation running", r->from);
+      run_.pacer.reanchor(now);
+    } else {
+      continue;  // no change
     }
+    std::uint64_t held = 0;
+    if (control_log_.allow(now, held))
+      spdlog::info("DIS {} from {}: simulation {}{}", freeze ? "Stop/Freeze" : "Start/Resume",
+                   r->from, freeze ? "frozen" : "running",
+                   held ? fmt::format(" ({} freeze/resume changes before it not logged)", held)
+                        : std::string());
   }
+  // Datagrams that did nothing for a reason the sender should hear about: bad ones and those
+  // from senders not on the allow-list (issue 13 item 7: counted, now also reported).
+  const auto& c = listener_->counters();
+  std::uint64_t bad = 0;
+  for (auto n : c.decode_errors) bad += n;
+  const std::uint64_t refused = listener_->refused_senders();
+  if (bad == reported_bad_ && refused == reported_refused_) return;
+  std::uint64_t held = 0;
+  if (!reject_log_.allow(now, held)) return;
+  spdlog::warn("DIS exercise control: {} datagram(s) not decoded, {} from senders not allowed{} "
+               "since the last report",
+               bad - reported_bad_, refused - reported_refused_,
+               refused != reported_refused_
+                   ? fmt::format(" (last {})", listener_->last_refused_sender())
+                   : std::string());
+  reported_bad_ = bad;
+  reported_refused_ = refused;
 }
 
 void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned worker) {
@@ -213,16 +243,21 @@ void Simulation::run() {
                      run_.sim_time_s);
         pause_reported_ = true;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(kCommandSlice);
     } else {
       pause_reported_ = false;
     }
     if (pacer.waits()) {
-      // Sleep towards the deadline in short slices so stop() and commands are answered quickly.
+      // Sleep towards the deadline in short slices, applying the commands queued meanwhile at
+      // each slice: at a slow pace (RATE 0.01: a tick every 10 s) queries and RATE/PAUSE/OP are
+      // still answered within a slice of wall time (issue 13 item 3). Every command is still
+      // applied between two steps, in order, as at a tick's start, so the tick semantics hold:
+      // a state change takes effect at the next step, a query sees the last step's state.
       for (auto now = Clock::now(); now < pacer.deadline(); now = Clock::now()) {
         if (stop_requested_.load(std::memory_order_relaxed)) break;
-        std::this_thread::sleep_until(
-            std::min(pacer.deadline(), now + std::chrono::milliseconds(20)));
+        std::this_thread::sleep_until(std::min(pacer.deadline(), now + kCommandSlice));
+        poll_exercise_control();
+        queue_.drain(*this);
       }
       if (stop_requested_.load(std::memory_order_relaxed)) break;
     }
@@ -261,8 +296,10 @@ Reply Simulation::apply(const Command& command) {
 }
 
 void Simulation::deactivate_all() {
-  SimulationContext ctx = context();
-  for (const auto& f : traffic_.flights()) commands::retire(ctx, *f);
+  const auto now = Clock::now();
+  dis_.deactivate_all(traffic_.flights(), airspace_.env, run_.frame_context(),
+                      run_.dis_time_s(now),
+                      dis::seconds_past_utc_hour(std::chrono::system_clock::now()));
 }
 
 }  // namespace tgf::server

@@ -9,7 +9,9 @@
 ///   apply queued pilot commands and due scenario commands (the only place state changes
 ///   from outside) -> step every flight in parallel on the worker pool (control -> dynamics,
 ///   then the DIS dead-reckoning check and PDU encoding into the worker's own buffer) ->
-///   send the PDUs -> statistics, trace, periodic log -> wait for the next deadline.
+///   send the PDUs -> statistics, trace, periodic log -> wait for the next deadline, applying
+///   the commands that arrive meanwhile every 20 ms (a slow pace still answers at once).
+/// At the end every aircraft is deactivated on the wire, paced (DisOutput::deactivate_all).
 /// Paused (PAUSE, or a DIS Stop/Freeze) the flights are not stepped, the simulation time stands
 /// still, and the ESPDUs go on at the heartbeat with the Frozen appearance bit.
 /// Per tick nothing allocates, locks or logs on the worker threads; buffers grow only when
@@ -33,6 +35,7 @@
 #include "server/dis_output.h"
 #include "server/exercise_control_listener.h"
 #include "server/flight.h"
+#include "server/log_throttle.h"
 #include "server/pacer.h"
 #include "server/run_state.h"
 #include "server/scenario.h"
@@ -55,7 +58,9 @@ struct SimulationConfig {
   dis::DisSettings dis;               ///< version, exercise, site, application, DR rules
   dis::UdpPublisherConfig udp;        ///< destination, bundling
   std::uint16_t dis_listen_port = 0;  ///< exercise-control input port, 0 = off
-  std::string dis_listen_address = "0.0.0.0";
+  std::string dis_listen_address = "127.0.0.1";
+  bool dis_listen_allow_remote = false;           ///< permit a non-loopback listen address
+  std::vector<std::string> dis_listen_allow_from;  ///< senders heard; empty: every sender
   double stats_interval_s = 10.0;  ///< periodic log line [s of wall time], 0 = off
   std::string trace_path;          ///< CSV trace file, empty = off
   std::string record_path;         ///< pcap of every DIS datagram sent, empty = off
@@ -91,6 +96,10 @@ class Simulation final : public CommandHandler {
   /// cannot, an as-fast-as-possible run that a PAUSE/HOLD stops ends with a message instead of
   /// waiting forever; when it can, the run waits for OP without spinning (default: true).
   void set_resumable(bool resumable) { resumable_ = resumable; }
+  /// The control server's session counters, which STATUS then reports. Before run().
+  void set_session_stats(std::shared_ptr<const SessionStats> stats) {
+    run_.sessions = std::move(stats);
+  }
 
   /// One tick without pacing (for benchmarks and tests): commands, step, publish, stats.
   void tick();
@@ -138,6 +147,10 @@ class Simulation final : public CommandHandler {
   std::vector<WorkerTally> tallies_;
   DisOutput dis_;
   std::unique_ptr<ExerciseControlListener> listener_;
+  // At most one freeze/resume line and one bad-datagram report per period (log_throttle.h).
+  // [PROPOSED] 1 s and 10 s: a human reads at that pace; counts say what was held back.
+  LogThrottle control_log_{std::chrono::seconds(1)}, reject_log_{std::chrono::seconds(10)};
+  std::uint64_t reported_bad_ = 0, reported_refused_ = 0;
 
   RunState run_;
   std::unique_ptr<TraceWriter> trace_;

@@ -24,7 +24,28 @@ Reply status(const QueryStatus&, SimulationContext& ctx) {
                 s.tick_p50_ms, s.tick_p99_ms, s.tick_max_ms, s.late_p99_ms, s.late_max_ms,
                 static_cast<unsigned long long>(s.total_overruns), s.slip_s, s.pdus_per_s,
                 s.bytes_per_s, static_cast<unsigned long long>(ctx.dis.send_errors()));
-  return Reply::success(b, {{"time_s", run.sim_time_s},
+  std::string text = b;
+  nlohmann::json sessions;
+  if (const SessionStats* ss = run.sessions.get()) {
+    const auto n = [](const std::atomic<std::uint64_t>& a) {
+      return static_cast<unsigned long long>(a.load(std::memory_order_relaxed));
+    };
+    char t[200];
+    std::snprintf(t, sizeof t,
+                  " sessions=%llu/%llu refused_busy=%llu closed_idle=%llu closed_write=%llu "
+                  "auth_failures=%llu",
+                  n(ss->open), n(ss->max_sessions), n(ss->refused_busy), n(ss->closed_idle),
+                  n(ss->closed_write), n(ss->auth_failures));
+    text += t;
+    sessions = {{"open", n(ss->open)},
+                {"max", n(ss->max_sessions)},
+                {"accepted", n(ss->accepted)},
+                {"refused_busy", n(ss->refused_busy)},
+                {"closed_idle", n(ss->closed_idle)},
+                {"closed_write", n(ss->closed_write)},
+                {"auth_failures", n(ss->auth_failures)}};
+  }
+  Reply reply = Reply::success(std::move(text), {{"time_s", run.sim_time_s},
                             {"paused", run.stopped()},
                             {"rate", run.pacer.speed()},
                             {"aircraft", s.aircraft},
@@ -38,6 +59,8 @@ Reply status(const QueryStatus&, SimulationContext& ctx) {
                             {"pdus_per_s", s.pdus_per_s},
                             {"bytes_per_s", s.bytes_per_s},
                             {"send_errors", ctx.dis.send_errors()}});
+  if (!sessions.is_null()) reply.data["sessions"] = std::move(sessions);
+  return reply;
 }
 
 Reply wind(const SetWind& c, SimulationContext& ctx) {

@@ -305,7 +305,7 @@ TEST_F(Protocol, DelSendsADeactivatedPduForThatEntityOnly) {
 
 TEST(ProtocolAuth, ATokenIsRequiredBeforeAnyCommand) {
   RigOptions o;
-  o.extra_args = {"--token", "s3cret"};
+  o.extra_args = {"--token", "s3cret-s3cret-s3cret"};
   ServerRig rig(o);
   ASSERT_TRUE(rig.ok()) << rig.failure;
   EXPECT_THAT(rig.server->log(), HasSubstr("(token required)"));
@@ -313,7 +313,7 @@ TEST(ProtocolAuth, ATokenIsRequiredBeforeAnyCommand) {
   EXPECT_THAT(rig.control->request("AUTH wrong"), StartsWith("ERR AUTH "));
   EXPECT_TRUE(rig.control->closed_by_server());
   ControlClient good(*rig.server->control_port());
-  EXPECT_EQ(good.request("AUTH s3cret"), "OK authenticated");
+  EXPECT_EQ(good.request("AUTH s3cret-s3cret-s3cret"), "OK authenticated");
   EXPECT_EQ(good.request("LIST"), "OK 0 aircraft");
 }
 

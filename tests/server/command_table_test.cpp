@@ -66,7 +66,7 @@ TEST(CommandTable, EverySessionExampleAnswersOkOnASession) {
     SCOPED_TRACE(std::string(spec.example));
     ReplyFormat format = ReplyFormat::text;
     bool authenticated = false, quitting = false;
-    SessionContext ctx{format, authenticated, quitting, "s3cret"};  // AUTH's example token
+    SessionContext ctx{format, authenticated, quitting, "3f9c1a7e5b2d8c4a"};  // AUTH's example token
     const Reply r = spec.session(parsed(spec.example), ctx);
     EXPECT_TRUE(r.ok) << to_string(r.code) << " " << r.message;
     ++applied;

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include "core/error.h"
@@ -216,14 +219,14 @@ TEST(ControlServer, AbruptDisconnectLeavesTheServerAndOthersWorking) {
 
 TEST(ControlServer, TokenGuardsTheSession) {
   ControlConfig cfg = loopback_config();
-  cfg.session.token = "s3cret";
+  cfg.session.token = "s3cret-s3cret-s3cret";
   cfg.session.auth_timeout = 300ms;
   Rig rig(cfg);
   {
     LoopbackClient c(rig.server.port());
     EXPECT_EQ(c.request("LIST"), "ERR AUTH authenticate first: AUTH <token>");
     EXPECT_EQ(c.request("HELP"), "ERR AUTH authenticate first: AUTH <token>");
-    EXPECT_EQ(c.request("AUTH s3cret"), "OK authenticated");
+    EXPECT_EQ(c.request("AUTH s3cret-s3cret-s3cret"), "OK authenticated");
     EXPECT_EQ(c.request("LIST"), "OK 0 aircraft");
   }
   {
@@ -300,6 +303,91 @@ TEST(ControlServer, IdleTimeoutClosesASilentSession) {
   }
   EXPECT_TRUE(quiet.closed_by_server(3s));
   EXPECT_EQ(chatty.request("STATUS"), "OK status fake");
+}
+
+// Issue 13 item 2: 64 idle clients took every slot for as long as they stayed. Now a pilot is
+// turned away only until the idle timeout closes them, and STATUS's counters say so.
+TEST(ControlServer, SixtyFourIdleClientsLockAPilotOutOnlyUntilTheIdleTimeout) {
+  ControlConfig cfg = loopback_config();
+  ASSERT_EQ(cfg.max_sessions, 64u);
+  cfg.session.idle_timeout = 3s;
+  Rig rig(cfg);
+  std::vector<std::unique_ptr<LoopbackClient>> idle;
+  for (int i = 0; i < 64; ++i) idle.push_back(std::make_unique<LoopbackClient>(rig.server.port()));
+  ASSERT_TRUE(wait_for([&] { return rig.server.session_count() == 64; }));
+  {
+    LoopbackClient early(rig.server.port());
+    EXPECT_EQ(early.read_line().value_or(""), "ERR BUSY too many sessions (64); closing");
+  }
+  for (auto& c : idle) EXPECT_TRUE(c->closed_by_server(20s));
+  LoopbackClient pilot(rig.server.port());
+  EXPECT_EQ(pilot.request("STATUS"), "OK status fake");
+  const auto stats = rig.server.session_stats();
+  EXPECT_EQ(stats->closed_idle.load(), 64u);
+  EXPECT_EQ(stats->refused_busy.load(), 1u);
+  EXPECT_EQ(stats->open.load(), 1u);
+  EXPECT_EQ(stats->max_sessions.load(), 64u);
+  EXPECT_EQ(stats->accepted.load(), 65u);
+}
+
+TEST(ControlServer, RemoteClientsLeaveTheReservedSlotsToLoopback) {
+  ControlConfig cfg;
+  cfg.max_sessions = 4;
+  cfg.loopback_reserved = 1;
+  EXPECT_TRUE(session_slot_free(cfg, 2, false));
+  EXPECT_FALSE(session_slot_free(cfg, 3, false));  // the last slot is the operator's
+  EXPECT_TRUE(session_slot_free(cfg, 3, true));
+  EXPECT_FALSE(session_slot_free(cfg, 4, true));
+  cfg.loopback_reserved = 0;
+  EXPECT_TRUE(session_slot_free(cfg, 3, false));
+  CommandQueue q(4);
+  ControlConfig bad = loopback_config();
+  bad.max_sessions = 2;
+  bad.loopback_reserved = 2;  // nothing left for anyone else
+  EXPECT_THROW(ControlServer(bad, q), Error);
+}
+
+TEST(ControlServer, ShortTokensAreRefused) {
+  CommandQueue q(4);
+  ControlConfig cfg = loopback_config();
+  cfg.session.token = std::string(kMinTokenLength - 1, 'k');
+  try {
+    ControlServer s(cfg, q);
+    FAIL() << "a " << cfg.session.token.size() << "-character token was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 16 characters (got 15)"), std::string::npos)
+        << e.what();
+  }
+  cfg.session.token = std::string(kMinTokenLength, 'k');
+  EXPECT_NO_THROW(ControlServer(cfg, q));
+}
+
+// Issue 13 item 7: AUTH could be tried 5,292 times a second. After a failure every attempt from
+// the address, on any connection, waits for its back-off (100 ms, 200 ms, ...).
+TEST(ControlServer, FailedAuthBacksOffPerAddress) {
+  ControlConfig cfg = loopback_config();
+  cfg.session.token = "0123456789abcdef";
+  Rig rig(cfg);
+  using Clock = std::chrono::steady_clock;
+  auto attempt = [&](const std::string& token, std::string& reply) {
+    LoopbackClient c(rig.server.port());
+    const auto start = Clock::now();
+    reply = c.request("AUTH " + token);
+    return Clock::now() - start;
+  };
+  std::string reply;
+  const auto start = Clock::now();
+  attempt("wrong-wrong-wrong", reply);  // judged at F1, before any back-off
+  EXPECT_EQ(reply, "ERR AUTH wrong token; closing");
+  attempt("wrong-again-wrong", reply);  // judged no sooner than F1 + 100 ms = F2
+  EXPECT_EQ(reply, "ERR AUTH wrong token; closing");
+  attempt("0123456789abcdef", reply);  // right, but judged no sooner than F2 + 200 ms
+  EXPECT_EQ(reply, "OK authenticated");
+  EXPECT_GE(Clock::now() - start, 300ms);  // a lower bound: it cannot be met by a fast machine
+  EXPECT_EQ(rig.server.session_stats()->auth_failures.load(), 2u);
+  // A success forgets the address: the next attempt is judged at once.
+  attempt("0123456789abcdef", reply);
+  EXPECT_EQ(reply, "OK authenticated");
 }
 
 TEST(ControlServer, QuitClosesAfterTheReply) {

@@ -99,15 +99,47 @@ TEST_F(DisOutputTest, SendsWhatEachWorkerEncodedThenTheDeactivation) {
   out.encode(0, *a, env, {}, 0.0, 0.0);
   EXPECT_EQ(out.send().pdus, 0u);
 
+  // The final PDU goes three times (UDP may lose one), one copy now and one per next tick.
   out.deactivate(*a, env, {}, 0.5, 0.5);
-  got = receiver.espdus(3);
-  ASSERT_EQ(got.size(), 3u);  // sent three times: UDP may lose one
+  EXPECT_EQ(out.pending_deactivations(), 2u);
+  got = receiver.espdus(1);
+  for (int tick = 0; tick < 3; ++tick) {
+    const auto more = out.send().pdus;
+    EXPECT_EQ(more > 0, tick < 2) << "tick " << tick;
+    for (const auto& p : receiver.espdus(tick < 2 ? 1 : 0)) got.push_back(p);
+  }
+  EXPECT_EQ(out.pending_deactivations(), 0u);
+  EXPECT_TRUE(receiver.espdus(1).empty());
+  ASSERT_EQ(got.size(), 3u);
   for (const auto& p : got) {
     EXPECT_EQ(p.entity_id.entity, 11);
     EXPECT_TRUE(dis::AirAppearance::decode(p.appearance).deactivated);
   }
   ASSERT_NE(out.counters(), nullptr);
   EXPECT_GE(out.counters()->pdus, 5u);
+}
+
+TEST_F(DisOutputTest, DeactivateAllSendsEveryCopyRoundByRoundIncludingPendingOnes) {
+  DisOutput out(to_receiver(true), 1);
+  std::vector<std::unique_ptr<Flight>> flights;
+  for (std::uint16_t i = 0; i < 5; ++i)
+    flights.push_back(test::cruising_a320(traffic, "KLM" + std::to_string(i), 21 + i, env));
+  auto deleted = test::cruising_a320(traffic, "DEL1", 40, env);
+  out.deactivate(*deleted, env, {}, 0.0, 0.0);  // copy 1 of 3 now, two pending
+  ASSERT_EQ(receiver.espdus(1).size(), 1u);
+  const auto start = std::chrono::steady_clock::now();
+  out.deactivate_all(flights, env, {}, 1.0, 1.0, /*rate_per_s=*/100.0);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(took, 14.0 / 100.0 - 1e-3);  // 15 sends spread at 100/s: the last one 0.14 s in
+  EXPECT_EQ(out.pending_deactivations(), 0u);
+  const auto got = receiver.espdus(2 + 15);
+  ASSERT_EQ(got.size(), 17u);
+  EXPECT_EQ(got[0].entity_id.entity, 40);  // the DEL's pending copies first
+  EXPECT_EQ(got[1].entity_id.entity, 40);
+  for (std::size_t k = 0; k < 15; ++k) {  // copy-major: 21..25, 21..25, 21..25
+    EXPECT_EQ(got[2 + k].entity_id.entity, 21 + k % 5) << k;
+    EXPECT_TRUE(dis::AirAppearance::decode(got[2 + k].appearance).deactivated) << k;
+  }
 }
 
 TEST_F(DisOutputTest, DisabledOutputSendsNothing) {
@@ -118,6 +150,7 @@ TEST_F(DisOutputTest, DisabledOutputSendsNothing) {
   out.encode(0, *a, env, {}, 0.0, 0.0);
   EXPECT_EQ(out.send().pdus, 0u);
   out.deactivate(*a, env, {}, 0.0, 0.0);
+  EXPECT_EQ(out.pending_deactivations(), 0u);
   EXPECT_EQ(out.counters(), nullptr);
   EXPECT_TRUE(receiver.espdus(1).empty());
 }

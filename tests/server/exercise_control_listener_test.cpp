@@ -106,6 +106,72 @@ TEST_F(ExerciseControlListenerTest, AnotherExercisesRequestYieldsNothing) {
   EXPECT_FALSE(ack());
 }
 
+// Issue 13 item 7: an unauthenticated Stop/Freeze from any host froze the simulation.
+TEST(ExerciseControlListener, ANonLoopbackAddressNeedsAnExplicitOption) {
+  ExerciseControlListenerConfig c;
+  EXPECT_EQ(c.address, "127.0.0.1");  // the default
+  c.address = "0.0.0.0";
+  try {
+    ExerciseControlListener l{c};
+    FAIL() << "listened on 0.0.0.0 without dis.listen_allow_remote";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not loopback"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--dis-listen-allow-remote"), std::string::npos);
+  }
+}
+
+TEST(ExerciseControlListener, ASecondListenerOnThePortFails) {
+  ExerciseControlListener first{ExerciseControlListenerConfig{}};
+  ExerciseControlListenerConfig same;
+  same.port = first.local_port();
+  try {
+    ExerciseControlListener second{same};
+    FAIL() << "two listeners bound UDP port " << same.port;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("another tgf-server?"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ExerciseControlListenerTest, SendersOffTheAllowListAreDroppedUnanswered) {
+  ExerciseControlListenerConfig c = loopback();
+  c.allowed_senders = {"127.0.0.2"};  // not the manager (127.0.0.1)
+  ExerciseControlListener guarded{c};
+  manager.non_blocking(true);
+  dis::StopFreezePdu stop;
+  stop.receiving = {1, 1, 0};
+  std::array<std::byte, 64> bytes{};
+  const std::size_t n = dis::encode(stop, bytes);
+  for (int i = 0; i < 3; ++i)
+    manager.send_to(boost::asio::buffer(bytes.data(), n),
+                    {ip::make_address("127.0.0.1"), guarded.local_port()});
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (guarded.refused_senders() < 3 && std::chrono::steady_clock::now() < deadline) {
+    EXPECT_FALSE(guarded.receive());
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_EQ(guarded.refused_senders(), 3u);
+  EXPECT_EQ(guarded.last_refused_sender(), "127.0.0.1");
+  EXPECT_EQ(guarded.counters().freezes, 0u);
+  EXPECT_FALSE(ack());
+
+  ExerciseControlListenerConfig ours = loopback();
+  ours.allowed_senders = {"127.0.0.1"};
+  ExerciseControlListener open{ours};
+  manager.send_to(boost::asio::buffer(bytes.data(), n),
+                  {ip::make_address("127.0.0.1"), open.local_port()});
+  std::optional<ExerciseControlListener::Request> r;
+  for (auto until = std::chrono::steady_clock::now() + 2s;
+       !r && std::chrono::steady_clock::now() < until;)
+    r = open.receive();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->action, dis::ControlAction::freeze);
+  EXPECT_EQ(open.refused_senders(), 0u);
+
+  ExerciseControlListenerConfig bad = loopback();
+  bad.allowed_senders = {"host.example"};
+  EXPECT_THROW(ExerciseControlListener{bad}, Error);
+}
+
 TEST(ExerciseControlListener, ABadAddressIsAClearError) {
   ExerciseControlListenerConfig c;
   c.address = "not-an-address";

@@ -86,9 +86,9 @@ TEST_F(PilotOneShot, StdinLinesSkipCommentsAndBlanks) {
 
 TEST_F(PilotOneShot, TokenIsSentFirst) {
   ControlConfig cfg;
-  cfg.session.token = "s3cret";
+  cfg.session.token = "s3cret-s3cret-s3cret";
   start(cfg);
-  const RunResult good = run(pilot_ + port_ + " --token s3cret -c STATUS");
+  const RunResult good = run(pilot_ + port_ + " --token s3cret-s3cret-s3cret -c STATUS");
   EXPECT_EQ(good.exit_code, 0) << good.output;
   EXPECT_EQ(good.output, "OK status fake\n");
   const RunResult bad = run(pilot_ + port_ + " --token nope -c STATUS");

@@ -2,6 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
 #include "core/error.h"
 #include "core/units.h"
 
@@ -137,4 +146,90 @@ TEST(ServerConfig, EndpointParsing) {
   EXPECT_THROW(server::parse_endpoint("127.0.0.1", "x", host, port), Error);
   EXPECT_THROW(server::parse_endpoint("127.0.0.1:99999", "x", host, port), Error);
   EXPECT_THROW(server::parse_endpoint(":80", "x", host, port), Error);
+}
+
+TEST(ServerConfig, SecuritySettingsHaveSafeDefaultsAndReadBack) {
+  ServerConfig c = server::default_server_config();
+  server::load_server_config_file(std::string(TGF_SOURCE_DIR) + "/config/server.yaml", c);
+  EXPECT_EQ(c.sim.dis_listen_address, "127.0.0.1");
+  EXPECT_FALSE(c.sim.dis_listen_allow_remote);
+  EXPECT_TRUE(c.sim.dis_listen_allow_from.empty());
+  EXPECT_EQ(c.control.session.idle_timeout, std::chrono::seconds(300));
+  EXPECT_EQ(c.control.loopback_reserved, 1u);
+  const ServerConfig s = apply(
+      "dis: {listen_allow_remote: true, listen_allow_from: '10.0.0.5, 10.0.0.6'}\n"
+      "control: {idle_timeout_s: 0.5, write_timeout_s: 2, loopback_reserved: 2, "
+      "token_file: tok}\n");
+  EXPECT_TRUE(s.sim.dis_listen_allow_remote);
+  EXPECT_EQ(s.sim.dis_listen_allow_from, (std::vector<std::string>{"10.0.0.5", "10.0.0.6"}));
+  EXPECT_EQ(s.control.session.idle_timeout, std::chrono::milliseconds(500));
+  EXPECT_EQ(s.control.session.write_timeout, std::chrono::seconds(2));
+  EXPECT_EQ(s.control.loopback_reserved, 2u);
+  EXPECT_EQ(s.token_file, std::filesystem::path("/base/tok"));
+  EXPECT_NE(error_of("control: {idle_timeout_s: -1}\n"), "");
+}
+
+namespace {
+struct TokenDir {
+  TokenDir() {
+    path = std::filesystem::temp_directory_path() /
+           ("tgf-token-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(path);
+  }
+  ~TokenDir() { std::filesystem::remove_all(path); }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name, std::ios::binary) << text;
+    return path / name;
+  }
+  std::filesystem::path path;
+};
+std::string resolve_error(ServerConfig c, const char* env) {
+  try {
+    server::resolve_token(c, env);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ServerConfig, TokenComesFromTheOptionTheFileOrTheEnvironment) {
+  TokenDir dir;
+  ServerConfig c = server::default_server_config();
+  server::resolve_token(c, nullptr);
+  EXPECT_EQ(c.control.session.token, "");
+  server::resolve_token(c, "from-the-environment");
+  EXPECT_EQ(c.control.session.token, "from-the-environment");
+
+  ServerConfig f = server::default_server_config();
+  f.token_file = dir.write("tok", "from-the-file-0123\n");
+  server::resolve_token(f, "from-the-environment");  // the file wins over TGF_TOKEN
+  EXPECT_EQ(f.control.session.token, "from-the-file-0123");
+  ServerConfig crlf = server::default_server_config();
+  crlf.token_file = dir.write("crlf", "windows-line-0123\r\n");
+  server::resolve_token(crlf, nullptr);
+  EXPECT_EQ(crlf.control.session.token, "windows-line-0123");
+
+  ServerConfig o = server::default_server_config();
+  o.control.session.token = "from-the-option-0123";
+  server::resolve_token(o, "from-the-environment");  // the option wins over TGF_TOKEN
+  EXPECT_EQ(o.control.session.token, "from-the-option-0123");
+  o.token_file = dir.write("tok2", "another-token-0123\n");
+  EXPECT_NE(resolve_error(o, nullptr).find("give one"), std::string::npos);
+
+  ServerConfig bad = server::default_server_config();
+  for (const auto& [name, text, why] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"empty", "", "empty"},
+           {"two", "line-one-0123456\nline-two-0123456\n", "more than one line"},
+           {"big", std::string(5000, 'k'), "larger than 4096 bytes"}}) {
+    bad.token_file = dir.write(name, text);
+    const std::string e = resolve_error(bad, nullptr);
+    EXPECT_NE(e.find(why), std::string::npos) << name << ": " << e;
+    EXPECT_NE(e.find(bad.token_file.string()), std::string::npos) << e;  // names the file
+  }
+  bad.token_file = dir.path / "missing";
+  EXPECT_NE(resolve_error(bad, nullptr).find("cannot open"), std::string::npos);
+  bad.token_file = dir.path;  // a directory
+  EXPECT_NE(resolve_error(bad, nullptr).find("not a regular file"), std::string::npos);
 }
