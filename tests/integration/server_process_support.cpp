@@ -94,7 +94,8 @@ std::filesystem::path TempDir::write(const std::string& name, const std::string&
 
 // --- ServerProcess ---------------------------------------------------------------------------
 
-ServerProcess::ServerProcess(const std::vector<std::string>& args, std::filesystem::path log_file)
+ServerProcess::ServerProcess(const std::vector<std::string>& args, std::filesystem::path log_file,
+                             const std::vector<int>& blocked_signals)
     : log_file_(std::move(log_file)) {
   const std::string exe = TGF_BIN_DIR "/tgf-server";
   // Everything the child needs is prepared before fork: after it only async-signal-safe calls.
@@ -106,7 +107,14 @@ ServerProcess::ServerProcess(const std::vector<std::string>& args, std::filesyst
   const int log_fd = ::open(log_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0) throw std::runtime_error("cannot open " + log_file_.string());
   const pid_t parent = ::getpid();
+  // Blocked in this thread across the fork, so the child has them blocked from its first
+  // instruction (the mask is kept across exec); this thread's mask is restored after.
+  sigset_t blocked, before;
+  sigemptyset(&blocked);
+  for (int sig : blocked_signals) sigaddset(&blocked, sig);
+  ::pthread_sigmask(SIG_BLOCK, &blocked, &before);
   pid_ = ::fork();
+  if (pid_ != 0) ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
   if (pid_ == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the test binary
     if (::getppid() != parent) ::_exit(127);
@@ -159,8 +167,10 @@ std::optional<std::uint16_t> ServerProcess::control_port(std::chrono::millisecon
   return port;
 }
 
-void ServerProcess::terminate() {
-  if (!status_ && pid_ > 0) ::kill(pid_, SIGTERM);
+void ServerProcess::terminate() { send_signal(SIGTERM); }
+
+void ServerProcess::send_signal(int sig) {
+  if (!status_ && pid_ > 0) ::kill(pid_, sig);
 }
 
 bool ServerProcess::running() {

@@ -70,8 +70,11 @@ struct ExitStatus {
 /// The real tgf-server as a child process.
 class ServerProcess {
  public:
-  /// Starts TGF_BIN_DIR/tgf-server with `args`; stdout and stderr go to `log_file`.
-  ServerProcess(const std::vector<std::string>& args, std::filesystem::path log_file);
+  /// Starts TGF_BIN_DIR/tgf-server with `args`; stdout and stderr go to `log_file`. The child
+  /// starts with `blocked_signals` blocked (a signal sent early then waits, pending, for the
+  /// server to unblock it).
+  ServerProcess(const std::vector<std::string>& args, std::filesystem::path log_file,
+                const std::vector<int>& blocked_signals = {});
   ~ServerProcess();  ///< SIGTERM, up to 20 s to exit, then SIGKILL; always reaps the child
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
@@ -85,6 +88,9 @@ class ServerProcess {
   std::optional<std::uint16_t> control_port(std::chrono::milliseconds timeout = kLongWait);
   /// Sends SIGTERM.
   void terminate();
+  /// Sends `sig`.
+  void send_signal(int sig);
+  pid_t pid() const { return pid_; }
   /// Waits for the child to end (nullopt on timeout; the child is then still running).
   std::optional<ExitStatus> wait_exit(std::chrono::milliseconds timeout = kLongWait);
   bool running();
