@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "dis/simulation_management_pdu.h"
 #include "server_process_support.h"
@@ -131,6 +132,48 @@ TEST(ExerciseControl, StopFreezeAndStartResumeThroughTheRealServer) {
   EXPECT_THAT(rig.control->request("STATUS"), HasSubstr(" running "));
   EXPECT_THAT(rig.server->log(), HasSubstr("Stop/Freeze"));
   EXPECT_EQ(rig.dis.decode_errors(), 0u);
+}
+
+// Issue 13 item 7: 20,000 freeze/resume datagrams logged 812 info lines in 1.2 s, and decode
+// errors were counted but never reported. Now at most one freeze/resume line a second (with the
+// count held back) and a periodic report of the bad datagrams.
+TEST(ExerciseControl, AFreezeResumeFloodAndBadDatagramsAreLoggedRateLimited) {
+  const std::uint16_t listen = free_udp_port();
+  RigOptions o;
+  o.extra_args = {"--dis-listen", std::to_string(listen)};
+  ServerRig rig(o);
+  ASSERT_TRUE(rig.ok()) << rig.failure;
+  UdpSocket manager;
+  std::array<std::byte, 64> freeze{}, resume{};
+  const std::size_t nf = dis::encode(stop_freeze({dis::kAllSites, dis::kAllApplications, 0}, 1),
+                                     freeze);
+  const std::size_t nr = dis::encode(
+      start_resume({dis::kAllSites, dis::kAllApplications, 0}, 2), resume);
+  ASSERT_GT(nf, 0u);
+  ASSERT_GT(nr, 0u);
+  const std::array<std::byte, 5> junk{};
+  const auto start = Clock::now();
+  int sent = 0;
+  // About a second of flood; each pair can flip the state twice (a tick applies the last one
+  // of each datagram it reads, so the changes depend on how the ticks fall).
+  while (Clock::now() - start < 1200ms) {
+    for (int i = 0; i < 50; ++i, sent += 3) {
+      manager.send_to(listen, freeze.data(), nf);
+      manager.send_to(listen, resume.data(), nr);
+      manager.send_to(listen, junk.data(), junk.size());
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  const double flood_s = std::chrono::duration<double>(Clock::now() - start).count();
+  ASSERT_TRUE(rig.server->wait_for_log("datagram(s) not decoded", 20s)) << rig.server->log();
+  const std::string log = rig.server->log();
+  std::size_t lines = 0;
+  for (const char* key : {"DIS Stop/Freeze from", "DIS Start/Resume from"})
+    for (auto at = log.find(key); at != std::string::npos; at = log.find(key, at + 1)) ++lines;
+  EXPECT_GE(lines, 1u);
+  // One line a second at most, the first at once: ceil(flood + margin for the ticks after it).
+  EXPECT_LE(static_cast<double>(lines), flood_s + 3.0) << sent << " datagrams sent\n" << log;
+  EXPECT_THAT(rig.control->request("STATUS"), StartsWith("OK "));  // the server goes on
 }
 
 }  // namespace
