@@ -36,10 +36,11 @@ namespace {
 // the load phase under way finishes and the run stops before its first tick.
 constexpr std::array kStopSignals{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
 std::atomic<tgf::server::Simulation*> g_simulation{nullptr};
-volatile std::sig_atomic_t g_signal = 0;
-static_assert(std::atomic<tgf::server::Simulation*>::is_always_lock_free);
+std::atomic<int> g_signal{0};  // the handler may run on any thread: an atomic, not sig_atomic_t
+static_assert(std::atomic<tgf::server::Simulation*>::is_always_lock_free &&
+              std::atomic<int>::is_always_lock_free);
 extern "C" void on_signal(int sig) {
-  g_signal = sig;
+  g_signal.store(sig);
   // Lock-free atomic load and one relaxed atomic store: async-signal-safe.
   if (auto* sim = g_simulation.load()) sim->stop();
 }
