@@ -430,8 +430,12 @@ TEST(ControlServer, WriteTimeoutClosesAClientThatNeverReads) {
   std::string flood;
   for (int i = 0; i < 40000; ++i) flood += "HELP\n";
   std::thread writer([&] { c.send(flood); });  // may block until the server closes
+  // Closed by the write deadline, not by anything else (session_count() == 0 alone also held
+  // before the session was accepted).
+  EXPECT_TRUE(wait_for([&] { return rig.server.session_stats()->closed_write.load() == 1; }, 10s));
   EXPECT_TRUE(wait_for([&] { return rig.server.session_count() == 0; }, 10s));
   writer.join();
+  EXPECT_EQ(rig.server.session_stats()->closed_idle.load(), 0u);
 }
 
 }  // namespace
