@@ -178,6 +178,12 @@ void Aircraft::command_altitude(double h_m, std::optional<double> vs_mps) {
     reject(t, "altitude_m", h_m, "outside 0 .. the maximum operating altitude");
   if (vs_mps && (!std::isfinite(*vs_mps) || std::abs(*vs_mps) > units::fpm_to_mps(8000.0)))
     reject(t, "vertical_speed_mps", *vs_mps, "outside +-8000 ft/min");
+  if (flight_phase_ == FlightPhase::rollout) reject(t, "altitude_m", h_m, "on the landing roll");
+  if (flight_phase_ == FlightPhase::approach || flight_phase_ == FlightPhase::flare) {
+    // A new altitude aborts the landing (seed 5.2.3): the missed approach to it.
+    command_go_around(h_m);
+    return;
+  }
   if (flight_phase_ != FlightPhase::airborne) {  // before 400 ft: the cleared altitude
     cleared_altitude_m_ = h_m;
     return;
@@ -294,9 +300,15 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
       return ground_step(env);
     case FlightPhase::initial_climb:
       return initial_climb_step(env);
+    case FlightPhase::approach:
+    case FlightPhase::flare:
+      return approach_step(env);
+    case FlightPhase::rollout:
+      return rollout_step(env);
     default:
       break;
   }
+  if (ils_armed_ && try_glide_slope_capture(env)) return approach_step(env);
   const perf::AircraftType& t = model_->type();
   const perf::GlobalParams& g = model_->global();
   const double dt = model_->dt_s();
@@ -326,7 +338,10 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
       update_devices(wanted, c, atmosphere::tas_to_cas(x_.tas_mps, c));
   const perf::Config cfg = control::flap_config(flaps_);
   control::LongitudinalInputs in = measure(env, c, lon_.cl_prev);
-  if (departure_) in.thrust_max_N *= control::terminal::kClimbOutThrustShare;  // V§10.A.4
+  if (go_around_ && departure_)
+    in.thrust_max_N *= g.c_th_to;  // go-around thrust until the flaps are clean [PROPOSED]
+  else if (departure_)
+    in.thrust_max_N *= control::terminal::kClimbOutThrustShare;  // V§10.A.4
 
   const control::LongitudinalTarget lt{h_c, spd.unit, spd.value,
                                        vg ? vertical_.vs_commanded : targets_.vs_commanded,
@@ -378,6 +393,7 @@ control::ResolvedSpeed Aircraft::update_devices(const control::ResolvedSpeed& wa
     const control::FlapSpeeds fs = control::flap_speeds(t, m);
     flaps_ = control::takeoff_flaps(flaps_, cas, h - runway_elevation_m_, vmin);
     departure_ = flaps_ > 0;
+    if (!departure_) go_around_ = false;
     gear_down_ = false;
     // accelerate to retract (12.11.1): at least the climb-out speed of this setting
     v_min = departure_ ? std::max(vmin[flaps_], control::climb_out_speed_cas_mps(flaps_, vmin))

@@ -40,16 +40,33 @@
 /// apply on the ground and in Region 14. Until phase() == airborne the lateral target is the
 /// runway course (a heading set earlier is replaced): the caller engages a route or heading
 /// (set_lateral / RouteGuidance) once the aircraft is airborne.
-/// ILS approach, flare, touchdown and rollout (Regions 9-11): not flown yet; the phase names
-/// approach, flare and rollout are reserved for them. The server API they will take:
-///   Aircraft::command_ils(const guidance::Localizer&, gs_angle_rad, tch_m)
-///   Aircraft::command_go_around(std::optional<double> missed_approach_altitude_m)
-///   bool Aircraft::rollout_finished() const   // V_IAS <= V_LD - 20 kt (5.55): remove it
+/// ILS approach and landing (seed 5.2.3 Regions 9-11, 10.1.1, 10.1.4-10.1.6, 12.11.2;
+/// control/landing.h): command_ils() clears the aircraft for the approach and landing on a
+/// runway (glide-slope angle and TCH per runway). It stays in the speed-altitude plane on the
+/// pilot's targets (an altitude command keeps the clearance) until the localizer is established
+/// (within half scale, kLocalizerEstablished, heading within 30 deg of the course) and it
+/// reaches the glide slope from below or level (or is already above it inside the glide-slope
+/// coverage); then phase approach, Region 9: the dual law on (5.54) with the approach speed
+/// schedule of Tables 5.2/5.3 read at the height above the runway (a speed commanded on the
+/// glide slope holds down to 1,000 ft, kStabilisedHeight), flaps by the set speeds (10.1.1,
+/// never retracting, one step per update) and the gear down past the outer marker (10.1.5) or
+/// in the landing configuration. Phase flare, Region 10, from the height where the flare law
+/// meets the aircraft's glide-slope rate (100 ft at the seed's 126 kt, lower for slower types),
+/// on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11: C_L 0, idle,
+/// spoiler, wheel brakes 0.3 W along the runway course, until rollout_finished() (5.55: the
+/// caller removes the aircraft). set_glide_slope_error() is the navigation seam (the ILS
+/// glide-slope error of nav/ils_error.h, fed by RouteGuidance). The lateral target stays the
+/// caller's (RouteGuidance flies the localizer) until the rollout.
+/// command_go_around() (or an altitude command on the glide slope, which is its missed-approach
+/// altitude) aborts: phase airborne, go-around thrust (C_th,TO x maximum climb) until the flaps
+/// are clean, gear up, flaps retracting by the take-off schedule, runway course, climb schedule
+/// to the missed-approach altitude (default kMissedApproachHeight above the runway).
 ///
 /// Example: tests/examples/aircraft_example_test.cpp (one model per type, then command and step).
 /// Tests: tests/adm/aircraft_test.cpp, tests/adm/behaviour_test.cpp (seed ch. 12 scenarios).
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -64,6 +81,10 @@
 #include "adm/performance/aircraft_type.h"
 
 namespace tgf {
+
+namespace guidance {
+struct Localizer;
+}
 
 /// Everything the aircraft of one type share at one step size.
 class AircraftModel {
@@ -105,9 +126,9 @@ enum class FlightPhase : std::uint8_t {
   rotation,       ///< Region 13
   initial_climb,  ///< Region 14, lift-off to 400 ft above the runway
   airborne,       ///< the speed-altitude plane (and CVS)
-  approach,       ///< Region 9 (reserved)
-  flare,          ///< Region 10 (reserved)
-  rollout,        ///< Region 11 (reserved)
+  approach,       ///< Region 9, on the glide slope
+  flare,          ///< Region 10, from 100 ft to touchdown
+  rollout,        ///< Region 11, the landing ground run
 };
 /// One lower-case word per phase (the trace column), e.g. "takeoff_roll".
 const char* to_string(FlightPhase p);
@@ -116,6 +137,21 @@ const char* to_string(FlightPhase p);
 /// true runway course.
 struct RunwayPosition {
   double lat_rad = 0, lon_rad = 0, elevation_m = 0, course_rad = 0;
+};
+
+/// The runway of an ILS clearance: threshold, elevation, landing course (true), length, and its
+/// glide slope (angle, threshold crossing height).
+struct IlsRunway {
+  double lat_rad = 0, lon_rad = 0, elevation_m = 0, course_rad = 0, length_m = 0;
+  double gs_angle_rad = 0, tch_m = 0;
+};
+
+/// Where and how the wheels met the runway (valid once the aircraft has landed).
+struct Touchdown {
+  bool valid = false;
+  double distance_past_threshold_m = 0;
+  double sink_rate_mps = 0;  ///< -h_dot at touchdown (> 0 descending)
+  double cas_mps = 0;
 };
 
 /// What the pilot (or the scenario) asked for.
@@ -167,6 +203,33 @@ class Aircraft {
   /// V_R of this aircraft (CAS [m/s]), fixed when it is placed on the runway.
   double rotation_speed_cas_mps() const { return v_r_mps_; }
   double runway_elevation_m() const { return runway_elevation_m_; }
+
+  /// Cleared for the ILS approach and landing on loc's runway (glide slope gs_angle_rad, threshold
+  /// crossing height tch_m). Throws tgf::Error (nothing changes) when the aircraft is not
+  /// airborne in the speed-altitude plane or on an approach, or the angle is outside 1..7 deg or
+  /// the TCH outside 0..100 ft.
+  void command_ils(const guidance::Localizer& loc, double gs_angle_rad, double tch_m);
+  /// Missed approach to missed_approach_altitude_m (default kMissedApproachHeight above the
+  /// runway). Throws tgf::Error (nothing changes) when no ILS approach is flown (cleared or on
+  /// the glide slope), on the landing roll, or the altitude is not 400 ft above the runway..h_MO.
+  void command_go_around(std::optional<double> missed_approach_altitude_m = std::nullopt);
+  /// True while an ILS clearance is armed (glide slope not yet captured).
+  bool ils_armed() const { return ils_armed_; }
+  /// The runway of the last ILS clearance.
+  const IlsRunway& ils_runway() const { return ils_; }
+  /// (5.55): on the landing roll at V_IAS <= V_LD - 20 kt: the caller removes the aircraft.
+  bool rollout_finished() const;
+  const Touchdown& touchdown() const { return touchdown_; }
+  /// Along the ILS runway's course from its threshold to the aircraft [m] (+ past it).
+  double distance_past_threshold_m() const;
+  /// Height above the true glide path of the ILS runway [m] (+ above).
+  double glide_slope_deviation_m() const;
+  /// V_LD of the approach (CAS [m/s]), fixed at glide-slope capture (0 before).
+  double landing_speed_cas_mps() const { return v_ld_mps_; }
+  /// Navigation seam: the indicated glide path lies this much above the true one [m] (0: none).
+  void set_glide_slope_error(double error_m) noexcept {
+    gs_error_m_ = std::isfinite(error_m) ? error_m : 0.0;
+  }
 
   void command_altitude(double h_m, std::optional<double> vs_mps = std::nullopt);
   void command_vertical_speed(double vs_mps);
@@ -220,6 +283,13 @@ class Aircraft {
   void reject_below_minimum(double cas_mps) const;
   dynamics::StepStatus ground_step(const dynamics::Environment& env) noexcept;
   dynamics::StepStatus initial_climb_step(const dynamics::Environment& env) noexcept;
+  dynamics::StepStatus approach_step(const dynamics::Environment& env) noexcept;
+  dynamics::StepStatus rollout_step(const dynamics::Environment& env) noexcept;
+  /// Along-track (+ past the threshold) and cross-track (+ right) of the ILS runway [m].
+  void ils_geometry(double& along_m, double& cross_m) const noexcept;
+  /// Captures the glide slope when the clearance's conditions hold (true: now in approach).
+  bool try_glide_slope_capture(const dynamics::Environment& env) noexcept;
+  void begin_go_around(double missed_approach_altitude_m);
   /// The devices for this step and the speed target inside the configuration's envelope.
   control::ResolvedSpeed update_devices(const control::ResolvedSpeed& wanted,
                                         const atmosphere::Conditions& c, double cas_mps);
@@ -242,6 +312,15 @@ class Aircraft {
   double runway_course_rad_ = 0.0;
   double v_r_mps_ = 0.0, cl_r_ = 0.0;  ///< V_R (CAS) and C_LR (5.48)
   double cleared_altitude_m_ = 0.0;
+  IlsRunway ils_;
+  double ils_m_per_rad_lat_ = 0.0, ils_m_per_rad_lon_ = 0.0;  ///< local scale at the threshold
+  bool ils_armed_ = false;
+  bool go_around_ = false;  ///< missed approach: go-around thrust until the flaps are clean
+  double gs_error_m_ = 0.0;
+  double v_ld_mps_ = 0.0;
+  double flare_scale_ = 1.0;  ///< control::flare_rate_scale at the start of the flare
+  double device_timer_s_ = 0.0;  ///< time since the last flap step on the approach
+  Touchdown touchdown_;
 };
 
 }  // namespace tgf

@@ -24,6 +24,21 @@ double flare_rate_mps(double height_m) {
   return units::ft_to_m(kFlareC2_per_ft_s * H * H - kFlareC1_per_s * H - kFlareC0_ft_s);
 }
 
+double flare_start_height_m(double vg_mps, double gs) {
+  // c2 H^2 - c1 H - c0 = -r (ft/s): the lower root, when it lies below 100 ft.
+  const double r = units::m_to_ft(std::max(0.0, vg_mps) * std::tan(gs));
+  const double disc = kFlareC1_per_s * kFlareC1_per_s - 4.0 * kFlareC2_per_ft_s * (r - kFlareC0_ft_s);
+  const double h100 = units::m_to_ft(kFlareHeight_m);
+  if (disc <= 0.0) return kFlareHeight_m;
+  const double h = (kFlareC1_per_s - std::sqrt(disc)) / (2.0 * kFlareC2_per_ft_s);
+  return units::ft_to_m(std::clamp(h, 0.0, h100));
+}
+
+double flare_rate_scale(double vg_mps, double gs) {
+  const double r = std::max(0.0, vg_mps) * std::tan(gs);
+  return std::max(1.0, r / -flare_rate_mps(kFlareHeight_m));
+}
+
 double landing_speed_cas_mps(const perf::AircraftType& t, const perf::GlobalParams& g,
                              double mass_kg) {
   return g.c_v_min * perf::stall_speed_cas_mps(t, perf::Config::landing, mass_kg);

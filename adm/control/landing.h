@@ -10,8 +10,7 @@
 ///   Region 11: C_L = 0, idle thrust, spoiler drag, wheel brakes 0.3 W (10.1.6); the aircraft
 ///              leaves the simulation when V_IAS <= V_LD - 20 kt (5.55).
 /// V_LD = 1.3 V_stall,LD(m): the bottom row of Tables 5.2/5.3 (control/speed_schedule.h).
-/// These are the building blocks of the approach and landing sequence; the sequence itself
-/// (Aircraft phases approach, flare, rollout) is not flown yet.
+/// The Aircraft phases approach, flare and rollout fly them (adm/aircraft.h).
 ///
 /// Units SI (heights [m], rates [m/s], speeds [m/s], angles [rad]). Pure, allocation-free.
 /// Proven by tests/adm/landing_test.cpp.
@@ -29,6 +28,16 @@ double glide_slope_rate_mps(double h_gs_m, double h_m, double ground_speed_mps,
 /// Region 10: the flare's desired altitude rate at height H above the runway (H clamped to
 /// [0, 100 ft]).
 double flare_rate_mps(double height_m);
+/// Where Region 10 begins [PROPOSED, generalising the seed's tangency]: the height at which the
+/// flare law's rate equals the glide-slope rate V_G tan(gamma_GS), at most 100 ft (the seed's
+/// law is tangent to a 3 deg slope at 100 ft for about 126 kt; a slower aircraft would first
+/// be pushed down steeper than its slope, so it starts lower on the same law).
+double flare_start_height_m(double ground_speed_mps, double gs_angle_rad);
+/// The flare law's rates are multiplied by this [PROPOSED]: 1 up to the law's design speed
+/// (-11 ft/s at 100 ft), above it V_G tan(gamma_GS) / 11 ft/s, so the flare of a faster
+/// aircraft is still tangent to its glide path at 100 ft and takes the seed's distance instead
+/// of floating down the runway.
+double flare_rate_scale(double ground_speed_mps, double gs_angle_rad);
 /// V_LD = C_v_min V_stall,LD(m) (CAS).
 double landing_speed_cas_mps(const perf::AircraftType& t, const perf::GlobalParams& g,
                              double mass_kg);

@@ -31,6 +31,12 @@ const char* region_name(Region r) {
       return "13 rotation";
     case Region::liftoff:
       return "14 lift-off";
+    case Region::approach:
+      return "9 approach";
+    case Region::flare:
+      return "10 landing flare";
+    case Region::landing_run:
+      return "11 landing ground run";
     case Region::cvs_dual:
       return "CVS dual control";
     case Region::cvs_max:
@@ -46,6 +52,8 @@ ControlLaw law_of(Region r) {
     case Region::level:
     case Region::cvs_dual:
     case Region::none:
+    case Region::approach:
+    case Region::flare:
       return ControlLaw::dual;
     case Region::steady_descent:
     case Region::steady_climb:
@@ -61,6 +69,8 @@ Throttle throttle_of(Region r, bool region55_full) {
     case Region::level:
     case Region::cvs_dual:
     case Region::none:
+    case Region::approach:
+    case Region::flare:
       return Throttle::feedback;
     case Region::climb_accelerate:
     case Region::level_accelerate:

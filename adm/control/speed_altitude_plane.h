@@ -36,6 +36,9 @@ enum class Region : std::uint8_t {
   takeoff_run = 12,         ///< take-off ground run (5.47), open loop
   rotation = 13,            ///< C_L ramp to C_LR (5.48-5.52)
   liftoff = 14,             ///< speed-only law on V_R at take-off thrust, to 400 ft
+  approach = 9,             ///< on the glide slope: dual law (5.53)/(5.54)
+  flare = 10,               ///< landing flare from 100 ft: dual law on the flare rate
+  landing_run = 11,         ///< landing ground run (5.55): C_L 0, idle, spoiler, brakes
   cvs_dual = 80,            ///< commanded vertical speed, thrust holds speed
   cvs_max = 81,             ///< commanded vertical speed at maximum climb thrust
   cvs_idle = 82,            ///< commanded vertical speed at idle

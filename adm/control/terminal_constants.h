@@ -86,5 +86,46 @@ inline constexpr double kFlareC0_ft_s = 1.0;
 inline constexpr double kRolloutEndMargin_mps = units::kt_to_mps(20.0);
 /// Wheel braking D_brake = this x W from touchdown [doc 10.1.6, the document's proposal].
 inline constexpr double kBrakeWeightShare = 0.3;
+/// The localizer is established (the glide slope may be captured) within half of the full-scale
+/// deflection of a standard localizer, +-2.5 deg (ICAO Annex 10 Vol I 3.1.3.7, course sector
+/// width 210 m at the threshold ~ +-2.5 deg at 10,000 ft of runway) seen from the antenna, and
+/// the heading within kLocalizerHeadingWindow of the course [PROPOSED].
+inline constexpr double kLocalizerEstablished_rad = units::deg_to_rad(1.25);
+inline constexpr double kLocalizerHeadingWindow_rad = units::deg_to_rad(30.0);
+/// Glide-slope coverage: 10 NM from the antenna (ICAO Annex 10 Vol I 3.1.5.3.1) [PROPOSED]; an
+/// aircraft above the slope captures it only inside it.
+inline constexpr double kGlideSlopeRange_m = units::nm_to_m(10.0);
+/// Gear down once past the outer marker (10.1.5 [doc]); the marker sits 3.9 NM (7.2 km) before
+/// the threshold (ICAO Annex 10 Vol I 3.1.7.6.2) [PROPOSED].
+inline constexpr double kOuterMarker_m = units::nm_to_m(3.9);
+/// A speed commanded on the glide slope holds down to this height, where the approach schedule
+/// takes over for a stabilised approach (Flight Safety Foundation ALAR briefing note 7.1: stable
+/// by 1,000 ft in IMC) [PROPOSED].
+inline constexpr double kStabilisedHeight_m = units::ft_to_m(1000.0);
+/// The desired speed on the glide slope moves toward the schedule at this rate [PROPOSED: the
+/// 1 kt/s deceleration of a 3 deg approach with approach flaps, about the idle deceleration the
+/// fleet's polars give on the slope].
+inline constexpr double kApproachSpeedRamp_mps2 = units::kt_to_mps(1.0);
+/// On the glide slope at idle thrust and this much above the desired speed the aircraft needs
+/// drag: the urgency procedure of Figure 10.3 (next flap below its limit speed, else speed
+/// brakes, gear below V_LE) [PROPOSED threshold].
+inline constexpr double kUrgencySpeedExcess_mps = units::kt_to_mps(5.0);
+/// Below this height on the glide slope the aircraft configures for landing at the flap limit
+/// speeds (gear and landing flaps set before the 1,000 ft stabilised-approach gate of seed
+/// 12.11.2 / digest AT-12-27) [PROPOSED].
+inline constexpr double kLandingGateHeight_m = units::ft_to_m(1500.0);
+/// On the approach one flap step follows another no sooner than this (the flaps of a jet take
+/// 10-20 s per setting; a step per update would be a configuration jump) [PROPOSED].
+inline constexpr double kFlapStepInterval_s = 8.0;
+/// The glide slope is captured from below this long before the aircraft reaches it (the
+/// descent at V_G tan(gamma_GS) takes a few seconds to establish) [PROPOSED].
+inline constexpr double kGlideSlopeCaptureLead_s = 3.0;
+/// Region 10 "has higher control sensitivity" [doc 5.2.3]; how much higher is lost: the flare
+/// counts its altitude-rate error this many times in the C_L law [PROPOSED, tuned on the open
+/// fleet for a touchdown below 3 ft/s].
+inline constexpr double kFlareGainFactor = 2.5;
+/// Default missed-approach altitude above the runway [doc issue 10; a typical published missed
+/// approach altitude, e.g. KJFK ILS 22R: climb to 3,000 ft] [PROPOSED].
+inline constexpr double kMissedApproachHeight_m = units::ft_to_m(3000.0);
 
 }  // namespace tgf::control::terminal

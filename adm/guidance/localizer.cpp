@@ -49,7 +49,12 @@ std::optional<Localizer> find_localizer(const nav::NavDatabase& db, std::string_
   if (!a) return std::nullopt;
   const nav::Runway* r = a->runway(id.substr(slash + 1));
   if (!r) return std::nullopt;
-  return make_localizer(std::string(id), r->threshold, r->true_course_rad, r->length_m, r->elev_m);
+  Localizer loc =
+      make_localizer(std::string(id), r->threshold, r->true_course_rad, r->length_m, r->elev_m);
+  loc.gs_angle_rad = r->gs_angle_rad;
+  loc.tch_m = r->tch_m;
+  loc.ils = r->ils;
+  return loc;
 }
 
 Route end_on_localizer(const Route& r, const Localizer& loc) {

@@ -42,6 +42,11 @@ struct Localizer {
   double length_m = 0;    ///< runway length: the antenna is this far beyond the threshold
   double elev_m = 0;      ///< threshold elevation
   nav::LatLon antenna;    ///< computed by make_localizer
+  /// The runway's glide slope (nav data gs_angle_deg, tch_ft; ICAO defaults 3 deg, 50 ft) and
+  /// whether the runway end has an ILS at all (nav data `ils: false`: no approach to it).
+  double gs_angle_rad = units::deg_to_rad(3.0);
+  double tch_m = units::ft_to_m(50.0);
+  bool ils = true;
 
   /// Angle off the inbound course seen from the antenna [rad, 0..pi] and range from it [m].
   struct Polar {

@@ -21,13 +21,19 @@ RouteGuidance::RouteGuidance(const NavConfig& cfg, std::string_view callsign, do
       fte_(cfg.fte, cfg.fte_params, dt_s,
            nav::NavRandom(cfg.scenario_seed, nav::stream_key(callsign),
                           static_cast<std::uint64_t>(nav::ErrorStream::fte))),
-      ils_(cfg.ils, cfg.scenario_seed, nav::stream_key(callsign)) {}
+      ils_(cfg.ils, cfg.scenario_seed, nav::stream_key(callsign)),
+      gs_(cfg.ils_glide_slope, cfg.scenario_seed, nav::stream_key(callsign)) {}
 
 void RouteGuidance::set_localizer(std::optional<Localizer> loc) {
-  if (loc && (!beam_ || !loc_ || loc_->key != loc->key))
+  if (loc && (!beam_ || !loc_ || loc_->key != loc->key)) {
     beam_.emplace(cfg_.ils, cfg_.scenario_seed, loc->key);  // the runway's bends, same for all
+    gs_beam_.emplace(cfg_.ils_glide_slope, cfg_.scenario_seed, loc->key + "/GS");
+  }
   loc_ = std::move(loc);
-  if (!loc_) beam_.reset();
+  if (!loc_) {
+    beam_.reset();
+    gs_beam_.reset();
+  }
 }
 
 InterceptReport RouteGuidance::ils_approach(const Localizer& loc, double psi_rad) {
@@ -91,7 +97,18 @@ void RouteGuidance::update(Aircraft& ac, const dynamics::Environment& env) noexc
     in_.fte_m = manager_.fte_active()
                     ? fte_.step_ils(nav::rhumb_inverse(in_.pos, loc_->threshold).s_m)
                     : 0.0;
+    double gs_error = 0.0;
+    if (cfg_.ils_error && gs_beam_) {
+      // d_GS: along the course from the glide-slope antenna (TCH / tan(gamma) past the
+      // threshold) back to the aircraft.
+      const nav::Line l = nav::rhumb_inverse(loc_->threshold, truth);
+      const double past = l.s_m * std::cos(l.azi_rad - loc_->course_rad);
+      const double d_gs = loc_->tch_m / std::tan(loc_->gs_angle_rad) - past;
+      gs_error = gs_.displacement_m(*gs_beam_, d_gs, loc_->gs_angle_rad);
+    }
+    ac.set_glide_slope_error(gs_error);
   } else {
+    ac.set_glide_slope_error(0.0);
     in_.fte_m = manager_.fte_active() ? fte_.step_en_route() : 0.0;
   }
 

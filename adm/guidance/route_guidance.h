@@ -20,8 +20,11 @@
 /// the coverage. There the position estimate comes from the ILS localizer model (beam bends of
 /// the runway + the aircraft's receiver bias; the truth when NavConfig::ils_error is off) instead
 /// of GPS/VOR, and the FTE is the ILS bearing wander (11.3), d_s = distance to the threshold.
-/// When the localizer leg ends at the threshold the runway course is held (no landing yet:
-/// take-off and landing are a later issue).
+/// With ils_error on the glide slope is perturbed too: each update on the localizer feeds the
+/// ILS glide-slope displacement (nav::IlsGlideSlopeError, the runway's glide-slope bends + the
+/// aircraft's receiver bias) to Aircraft::set_glide_slope_error (0 elsewhere).
+/// When the localizer leg ends at the threshold the runway course is held (the aircraft's
+/// landing sequence flies the flare and rollout).
 /// Tests: tests/adm/route_guidance_test.cpp (the real Aircraft on a route, with errors on/off),
 /// tests/adm/localizer_test.cpp (localizer intercept, tracking and error statistics).
 
@@ -55,6 +58,7 @@ struct NavConfig {
   nav::VorDmeErrorParams vor_dme;
   nav::FteParams fte_params;
   nav::IlsErrorParams ils;
+  nav::IlsErrorParams ils_glide_slope = nav::glide_slope_error_params();
   LocalizerCoverage coverage;
 };
 
@@ -96,8 +100,10 @@ class RouteGuidance {
   nav::VorDmeError vor_;
   nav::FlightTechnicalError fte_;
   nav::IlsLocalizerError ils_;
+  nav::IlsGlideSlopeError gs_;
   std::optional<Localizer> loc_;
   std::optional<nav::IlsBeamProfile> beam_;
+  std::optional<nav::IlsBeamProfile> gs_beam_;  ///< the runway's glide-slope bends
   bool on_loc_ = false;
   GuidanceInput in_;
   GuidanceMode prev_mode_ = GuidanceMode::heading_hold;

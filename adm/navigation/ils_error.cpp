@@ -48,4 +48,28 @@ LatLon IlsLocalizerError::estimate(const IlsBeamProfile& prof, const LatLon& ant
   return rhumb_direct(truth, course_rad + 0.5 * std::numbers::pi, r_ct);
 }
 
+IlsErrorParams glide_slope_error_params() {
+  IlsErrorParams p;
+  p.ground_sigma_rad = units::deg_to_rad(0.05);
+  p.correlation_m = units::nm_to_m(0.5);
+  p.air_sigma_rad = units::deg_to_rad(0.02);
+  p.range_max_m = units::nm_to_m(10.0);
+  return p;
+}
+
+IlsGlideSlopeError::IlsGlideSlopeError(const IlsErrorParams& p, std::uint64_t scenario_seed,
+                                       std::uint64_t aircraft_key)
+    : p_(p) {
+  NavRandom rng(scenario_seed, aircraft_key,
+                static_cast<std::uint64_t>(ErrorStream::ils_glide_slope));
+  air_ = p.air_sigma_rad * rng.normal();
+}
+
+double IlsGlideSlopeError::displacement_m(const IlsBeamProfile& prof, double d_gs_m,
+                                          double gs) const noexcept {
+  if (!(d_gs_m > 0) || d_gs_m > p_.range_max_m) return 0.0;
+  const double b = prof.bend_rad(d_gs_m) + air_;
+  return d_gs_m * (std::tan(gs + b) - std::tan(gs));
+}
+
 }  // namespace tgf::nav

@@ -42,6 +42,30 @@ class IlsBeamProfile {
   std::vector<double> b_;
 };
 
+/// ILS glide-slope error [PROPOSED: seed 9.3 models only the localizer; the glide slope gets
+/// the same structure]: a spatial beam-bend profile per runway (keyed "<runway>/GS", s = distance
+/// from the glide-slope antenna) plus an airborne bias per aircraft, an angular error B of the
+/// indicated path, which lies d_GS (tan(gamma_GS + B) - tan(gamma_GS)) above the true one.
+/// Numbers: sigma_G 0.05 deg, sigma_A 0.02 deg, 1/beta_s 0.5 nm, coverage 10 NM: ICAO Annex 10
+/// Vol I 3.1.5.4 limits Cat I glide-path bends to 30 uA (95 %), about 0.14 deg at 0.0875 DDM per
+/// 0.12 gamma_GS, and real bends stay well inside the limit; 3.1.5.3.1 gives the 10 NM coverage.
+IlsErrorParams glide_slope_error_params();
+
+class IlsGlideSlopeError {
+ public:
+  IlsGlideSlopeError(const IlsErrorParams& p, std::uint64_t scenario_seed,
+                     std::uint64_t aircraft_key);
+  /// Height of the indicated glide path above the true one at distance d_gs_m from the
+  /// glide-slope antenna [m]; 0 behind the antenna or beyond the coverage.
+  double displacement_m(const IlsBeamProfile& prof, double d_gs_m,
+                        double gs_angle_rad) const noexcept;
+  double airborne_rad() const { return air_; }
+
+ private:
+  IlsErrorParams p_;
+  double air_ = 0;
+};
+
 class IlsLocalizerError {
  public:
   IlsLocalizerError(const IlsErrorParams& p, std::uint64_t scenario_seed,

@@ -75,13 +75,17 @@ void NavDatabase::load_yaml(std::string_view text, std::string_view source) {
     a.elev_m = units::ft_to_m(number_or(n, "elev_ft", -1500, 20000, "ft", 0));
     a.mag_var_rad = units::deg_to_rad(number_or(n, "mag_var_deg", -180, 180, "deg", 0));
     for (const auto& r : list(n["runways"])) {
-      r.allow_keys({"id", "lat", "lon", "elev_ft", "true_course_deg", "length_ft"});
+      r.allow_keys({"id", "lat", "lon", "elev_ft", "true_course_deg", "length_ft", "gs_angle_deg",
+                    "tch_ft", "ils"});
       Runway w;
       w.id = r["id"].nonempty_text();
       w.threshold = position(r);
       w.elev_m = units::ft_to_m(number_or(r, "elev_ft", -1500, 20000, "ft", 0));
       w.true_course_rad = units::deg_to_rad(r["true_course_deg"].number(0, 360, "deg"));
       w.length_m = units::ft_to_m(number_or(r, "length_ft", 0, 30000, "ft", 0));
+      w.gs_angle_rad = units::deg_to_rad(number_or(r, "gs_angle_deg", 1, 7, "deg", 3.0));
+      w.tch_m = units::ft_to_m(number_or(r, "tch_ft", 0, 100, "ft", 50.0));
+      w.ils = r["ils"].present() ? r["ils"].boolean() : true;
       if (a.runway(w.id)) r["id"].fail("runway '" + w.id + "' defined twice");
       a.runways.push_back(w);
     }

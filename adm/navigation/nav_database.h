@@ -55,6 +55,9 @@ struct Runway {
   double elev_m = 0;           ///< threshold elevation
   double true_course_rad = 0;  ///< landing direction
   double length_m = 0;
+  double gs_angle_rad = units::deg_to_rad(3.0);  ///< glide slope (gs_angle_deg; ICAO 3 deg)
+  double tch_m = units::ft_to_m(50.0);           ///< threshold crossing height (tch_ft; 50 ft)
+  bool ils = true;                               ///< the end has an ILS (ils: true|false)
 };
 
 struct Airport {

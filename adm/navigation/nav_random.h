@@ -30,6 +30,13 @@ class NavRandom {
 };
 
 /// Model ids for NavRandom (one stream each).
-enum class ErrorStream : std::uint64_t { gps = 1, vor_dme = 2, ils = 3, fte = 4, station = 5 };
+enum class ErrorStream : std::uint64_t {
+  gps = 1,
+  vor_dme = 2,
+  ils = 3,
+  fte = 4,
+  station = 5,
+  ils_glide_slope = 6,
+};
 
 }  // namespace tgf::nav

@@ -57,7 +57,7 @@ airports:
     runways:
       - {id: "04L", lat: 40.62200, lon: -73.78560, elev_ft: 12, true_course_deg: 31.1, length_ft: 12079}
       - {id: "22R", lat: 40.65035, lon: -73.76306, elev_ft: 13, true_course_deg: 211.1, length_ft: 12079}
-      - {id: "13R", lat: 40.64840, lon: -73.81630, elev_ft: 13, true_course_deg: 121.1, length_ft: 14511}
+      - {id: "13R", lat: 40.64840, lon: -73.81630, elev_ft: 13, true_course_deg: 121.1, length_ft: 14511, ils: false}
       - {id: "31L", lat: 40.62785, lon: -73.77142, elev_ft: 12, true_course_deg: 301.1, length_ft: 14511}
   - id: KEWR
     name: "Newark Liberty Intl"
