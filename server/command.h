@@ -118,11 +118,18 @@ struct CaptureRoute {
 struct InterceptRoute {
   std::string callsign;
 };
-/// ILS / APP: cleared for the ILS localizer of a runway ("KJFK/04L"): keep the present heading
-/// (the intercept vector), capture the localizer and track it to the threshold
-/// (seed 9.3, 10.2.2.2).
+/// ILS / APP: cleared for the ILS approach and landing on a runway ("KJFK/04L"): keep the
+/// present heading (the intercept vector), capture the localizer, then the glide slope, fly
+/// the approach, flare, land and roll out; removed at the end of the roll (seed 5.2.3, 9.3,
+/// 10.2.2.2).
 struct FlyIls {
   std::string callsign, runway;
+};
+/// GOAROUND: missed approach: go-around thrust, climb on the runway course to the
+/// missed-approach altitude (3,000 ft above the runway unless given), flaps and gear up.
+struct GoAround {
+  std::string callsign;
+  std::optional<double> alt_m;
 };
 
 // --- environment and simulation control ------------------------------------------------------
@@ -165,7 +172,7 @@ struct Quit {};
 using Command =
     std::variant<CreateAircraft, DeleteAircraft, QueryPosition, SetHeading, SetAltitude, SetSpeed,
                  SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint, AddWaypoint, AssignRoute,
-                 DirectTo, CaptureRoute, InterceptRoute, FlyIls, SetWind, Pause, Resume, SetRate,
+                 DirectTo, CaptureRoute, InterceptRoute, FlyIls, GoAround, SetWind, Pause, Resume, SetRate,
                  ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit>;
 
 /// True for the commands a control session answers itself (HELP, FORMAT, AUTH, QUIT: scope

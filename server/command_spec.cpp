@@ -289,11 +289,22 @@ constexpr std::array kTable = {
     .verb = "ILS", .aliases = {"APP"}, .group = "Route",
     .args = {arg<&FlyIls::callsign>("callsign", A::callsign),
              arg<&FlyIls::runway>("airport/rwy", A::waypoint)},
-    .help = "Cleared for the ILS localizer of a runway of the nav data: keep the present heading "
-            "(the intercept vector, typically 30 deg), capture the localizer and track it to the "
-            "threshold, then hold the runway heading (no landing yet). Replaces the route. A "
-            "ROUTE ending at an AIRPORT/RWY threshold also flies its localizer.",
+    .help = "Cleared for the ILS approach and landing on a runway of the nav data: keep the "
+            "present heading (the intercept vector, typically 30 deg), capture the localizer, "
+            "then the glide slope, slow down with flaps and gear, flare, land and roll out; the "
+            "aircraft is removed at the end of its landing roll, as DEL does. Replaces the "
+            "route. Refused for a runway without an ILS (nav data ils: false). A ROUTE ending "
+            "at an AIRPORT/RWY threshold flies its localizer only.",
     .example = "ILS KLM123 KJFK/04L"}),
+  declare<&commands::go_around>({
+    .verb = "GOAROUND", .group = "Route",
+    .args = {arg<&GoAround::callsign>("callsign", A::callsign),
+             arg<&GoAround::alt_m>("alt", A::altitude, kOptional)},
+    .help = "Missed approach of an aircraft cleared for the ILS: go-around thrust, gear and "
+            "flaps up by the schedule, climb on the runway course to the missed-approach "
+            "altitude (default 3,000 ft above the runway). An ALT command on the glide slope "
+            "does the same to its altitude.",
+    .example = "GOAROUND KLM123"}),
   // --- environment ---------------------------------------------------------------------------
   declare<&commands::wind>({
     .verb = "WIND", .group = "Environment",

@@ -88,6 +88,10 @@ struct Writer {
   std::string operator()(const FlyIls& c) const {
     return fmt::format("ILS {} {}", c.callsign, c.runway);
   }
+  std::string operator()(const GoAround& c) const {
+    return c.alt_m ? fmt::format("GOAROUND {} {}", c.callsign, ft(*c.alt_m))
+                   : fmt::format("GOAROUND {}", c.callsign);
+  }
   std::string operator()(const SetWind& c) const {
     return fmt::format("WIND {} {} {} {} {}", deg(c.lat_rad), deg(c.lon_rad),
                        c.alt_m ? ft(*c.alt_m) : std::string("*"), deg(c.from_rad),

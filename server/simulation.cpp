@@ -168,6 +168,29 @@ void Simulation::tick() {
     trace_->flush();
     next_trace_s_ += config_.trace_interval_s;
     if (next_trace_s_ <= run_.sim_time_s) next_trace_s_ = run_.sim_time_s + config_.trace_interval_s;
+  }  remove_landed();
+}
+
+void Simulation::remove_landed() {
+  // Seed 5.2.3 (5.55): at the end of its landing roll an aircraft leaves the simulation, as
+  // DEL removes it (final Entity State PDU deactivated). No allocation unless one leaves.
+  for (std::size_t i = 0; i < traffic_.size();) {
+    Flight& f = traffic_[i];
+    if (!f.aircraft.rollout_finished()) {
+      ++i;
+      continue;
+    }
+    const Touchdown& td = f.aircraft.touchdown();
+    const auto& loc = f.guidance.localizer();
+    spdlog::info("t={:.1f}s {} landed on {}: touchdown {:.0f} m past the threshold at {:.1f} "
+                 "ft/s, left the runway {:.0f} m past the threshold; removed",
+                 run_.sim_time_s, f.callsign, loc ? loc->key : std::string("the runway"),
+                 td.distance_past_threshold_m, units::m_to_ft(td.sink_rate_mps),
+                 f.aircraft.distance_past_threshold_m());
+    SimulationContext ctx = context();
+    commands::retire(ctx, f);
+    const std::string callsign = f.callsign;
+    traffic_.remove(callsign);
   }
 }
 

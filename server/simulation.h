@@ -122,6 +122,8 @@ class Simulation final : public CommandHandler {
   SimulationContext context();
   void apply_due_scenario_commands();
   void step_and_encode(std::size_t begin, std::size_t end, unsigned worker);
+  /// Removes the aircraft whose landing roll is over (Aircraft::rollout_finished).
+  void remove_landed();
   void poll_exercise_control();
   void periodic_outputs(Clock::time_point now);
 

@@ -50,7 +50,10 @@ Reply altitude(const SetAltitude& c, SimulationContext& ctx) {
   if (c.alt_m > ceiling)
     return Reply::error(ErrorCode::rejected, fmt_alt(c.alt_m) + " is above the " + t.code +
                                                  " ceiling of " + fmt_alt(ceiling));
+  const FlightPhase was = f->aircraft.phase();
   f->aircraft.command_altitude(c.alt_m, c.rate_mps);
+  if (was == FlightPhase::approach || was == FlightPhase::flare)  // seed 5.2.3: landing aborted
+    return Reply::success(c.callsign + " going around: altitude " + fmt_alt(c.alt_m));
   return Reply::success(c.callsign + " altitude " + fmt_alt(c.alt_m));
 }
 

@@ -5,6 +5,7 @@
 #include "adm/guidance/lateral/nav_waypoint.h"
 #include "adm/guidance/lateral/route_text.h"
 #include "adm/guidance/localizer.h"
+#include "core/error.h"
 #include "core/units.h"
 
 namespace tgf::server::commands {
@@ -135,6 +136,13 @@ Reply fly_ils(const FlyIls& c, SimulationContext& ctx) {
   if (!loc)
     return Reply::error(ErrorCode::unknown_waypoint,
                         "no runway " + c.runway + " (expected AIRPORT/RWY of the nav data)");
+  if (!loc->ils)
+    return Reply::error(ErrorCode::rejected, "runway " + loc->key + " has no ILS (nav data)");
+  try {  // the aircraft first: a refused clearance changes nothing
+    f->aircraft.command_ils(*loc, loc->gs_angle_rad, loc->tch_m);
+  } catch (const Error& e) {
+    return Reply::error(ErrorCode::rejected, e.what());
+  }
   const double psi = f->aircraft.targets().lateral.psi_d_rad;
   const auto rep = f->guidance.ils_approach(*loc, psi);
   char b[200];
@@ -150,7 +158,29 @@ Reply fly_ils(const FlyIls& c, SimulationContext& ctx) {
                   c.callsign.c_str(), loc->key.c_str(), rad_to_deg(loc->course_rad),
                   rad_to_deg(psi));
   return Reply::success(
-      b, {{"will_intercept", rep.will_intercept}, {"course_deg", rad_to_deg(loc->course_rad)}});
+      b, {{"will_intercept", rep.will_intercept},
+          {"course_deg", rad_to_deg(loc->course_rad)},
+          {"glide_slope_deg", rad_to_deg(loc->gs_angle_rad)},
+          {"tch_ft", m_to_ft(loc->tch_m)}});
+}
+
+Reply go_around(const GoAround& c, SimulationContext& ctx) {
+  Reply error;
+  Flight* f = find_flight(ctx, c.callsign, error);
+  if (!f) return error;
+  try {
+    f->aircraft.command_go_around(c.alt_m);
+  } catch (const Error& e) {
+    return Reply::error(ErrorCode::rejected, e.what());
+  }
+  // The missed approach flies the runway course: the localizer route ends here.
+  const double course = f->aircraft.ils_runway().course_rad;
+  f->guidance.manager().hold_heading(course);
+  f->guidance.set_localizer(std::nullopt);
+  char b[160];
+  std::snprintf(b, sizeof b, "%s going around: climbing on course %03.0f to %.0f ft",
+                c.callsign.c_str(), rad_to_deg(course), m_to_ft(f->aircraft.targets().h_m));
+  return Reply::success(b, {{"alt_ft", m_to_ft(f->aircraft.targets().h_m)}});
 }
 
 }  // namespace tgf::server::commands

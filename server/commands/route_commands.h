@@ -15,5 +15,6 @@ Reply direct_to(const DirectTo& c, SimulationContext& ctx);
 Reply capture_route(const CaptureRoute& c, SimulationContext& ctx);
 Reply intercept_route(const InterceptRoute& c, SimulationContext& ctx);
 Reply fly_ils(const FlyIls& c, SimulationContext& ctx);
+Reply go_around(const GoAround& c, SimulationContext& ctx);
 
 }  // namespace tgf::server::commands
