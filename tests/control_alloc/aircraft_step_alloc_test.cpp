@@ -89,5 +89,44 @@ TEST(AircraftStep, LocalizerGuidanceDoesNotAllocate) {
   EXPECT_TRUE(g.manager().status().route_complete);  // flew past the threshold
 }
 
+// The whole ILS landing (glide-slope capture, Regions 9-11 with the glide-slope error on, the
+// rollout to the removal speed) allocates nothing per tick; command_ils is between ticks.
+TEST(AircraftStep, IlsLandingDoesNotAllocate) {
+  const perf::AircraftType* type = test::fleet_type("A320");
+  if (!type)
+    GTEST_FAIL() << "open fleet type A320 missing from " << TGF_SOURCE_DIR << "/config/aircraft";
+  const AircraftModel model(*type, test::global_params(), 0.5);
+  dynamics::Environment env;
+  const nav::LatLon thr{units::deg_to_rad(40.622), units::deg_to_rad(-73.7856)};
+  const auto loc = guidance::make_localizer("KJFK/04L", thr, units::deg_to_rad(31.1), 3680);
+  dynamics::AircraftState x =
+      test::level_state(units::ft_to_m(2000), units::kt_to_mps(170), type->m_ref_kg);
+  const nav::LatLon p =
+      nav::rhumb_direct(nav::rhumb_direct(thr, units::deg_to_rad(211.1), units::nm_to_m(9)),
+                        units::deg_to_rad(301.1), units::nm_to_m(1.0));
+  x.position.lat_rad = p.lat_rad;
+  x.position.lon_rad = p.lon_rad;
+  x.psi_rad = units::deg_to_rad(61.1);
+  Aircraft ac(model, x, env);
+  guidance::NavConfig cfg;
+  cfg.ils_error = true;
+  guidance::RouteGuidance g(cfg, "ALLOC2", 0.5);
+  g.update(ac, env);
+  g.ils_approach(loc, units::deg_to_rad(61.1));
+  ac.command_ils(loc, loc.gs_angle_rad, loc.tch_m);
+  bool approach = false, flare = false;
+  const long before = g_allocations.load();
+  for (int i = 0; i < 2400 && !ac.rollout_finished(); ++i) {
+    g.update(ac, env);
+    ac.step(env);
+    approach = approach || ac.phase() == FlightPhase::approach;
+    flare = flare || ac.phase() == FlightPhase::flare;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(approach);
+  EXPECT_TRUE(flare);
+  EXPECT_TRUE(ac.rollout_finished());
+}
+
 }  // namespace
 }  // namespace tgf

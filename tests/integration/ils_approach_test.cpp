@@ -1,9 +1,11 @@
 // The ILS verb end to end: a real tgf-server is cleared "ILS callsign KJFK/04L" on a 30 deg
 // intercept vector (seed 10.2.2.2) and its DIS track is checked against the runway of
-// config/navdata/new_york.yaml (threshold 40.62200 N 73.78560 W, true course 31.1 deg): it
-// captures the localizer, tracks the extended centreline (0.05 nm, the B738 closed-loop tests
-// reach 0.02 nm; positions from GeographicLib::Rhumb, never from tgf's guidance) and holds the
-// runway heading past the threshold. Also the scenario's navigation.ils switch.
+// config/navdata/new_york.yaml (threshold 40.62200 N 73.78560 W, true course 31.1 deg, 12,079
+// ft): it captures the localizer, tracks the extended centreline (0.05 nm, the B738 closed-loop
+// tests reach 0.02 nm; positions from GeographicLib::Rhumb, never from tgf's guidance), lands
+// and at the end of its roll leaves the traffic: its last ESPDU is deactivated, on the runway,
+// LIST no longer shows it and the log says where it left the runway (seed 5.2.3, (5.55)).
+// Also the scenario's navigation.ils switch (a route ending at the threshold: localizer only).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -25,6 +27,7 @@ namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 constexpr double kThrLat = 40.62200, kThrLon = -73.78560, kCourseDeg = 31.1;
@@ -58,6 +61,8 @@ TEST(IlsApproach, InterceptsTracksTheLocalizerAndHoldsTheRunwayHeading) {
   EXPECT_THAT(c.request("ILS NOPE KJFK/04L"), StartsWith("ERR UNKNOWN_CALLSIGN "));
   EXPECT_THAT(c.request("ILS LOC1 KJFK/99X"), StartsWith("ERR UNKNOWN_WAYPOINT "));
   EXPECT_THAT(c.request("ILS LOC1 KJFK"), StartsWith("ERR UNKNOWN_WAYPOINT "));  // not a runway
+  EXPECT_THAT(c.request("ILS LOC1 KJFK/13R"), StartsWith("ERR REJECTED "));  // ils: false
+  EXPECT_THAT(c.request("GOAROUND LOC1"), StartsWith("ERR REJECTED "));     // not on an ILS
   EXPECT_THAT(c.request("ILS LOC1"), StartsWith("ERR ARG_COUNT "));
   EXPECT_THAT(c.request("POS LOC1"), HasSubstr(" nav heading_hold"));  // nothing changed
   EXPECT_THAT(
@@ -83,20 +88,29 @@ TEST(IlsApproach, InterceptsTracksTheLocalizerAndHoldsTheRunwayHeading) {
           worst_hdg = std::max(worst_hdg, std::abs(angle_diff_deg(v->heading_deg, kCourseDeg)));
           ++samples;
         }
-        return d.along_nm > 1.0;  // past the threshold
+        return v->deactivated();  // landed, rolled out and removed
       },
-      std::chrono::seconds(120), std::chrono::milliseconds(5)));
+      std::chrono::seconds(240), std::chrono::milliseconds(5)));
   std::printf("ILS KJFK/04L: %d samples 6..1 nm, worst %.4f nm, worst heading %.2f deg\n", samples,
               worst_nm, worst_hdg);
   EXPECT_GT(samples, 10);
   EXPECT_LT(worst_nm, 0.05);
   EXPECT_LT(worst_hdg, 2.0);
 
-  // Past the threshold: the route is complete and the runway heading is held.
-  EXPECT_THAT(c.request("POS LOC1"), HasSubstr(" nav heading_hold"));
-  const std::size_t n = rig.dis.count("LOC1");
-  ASSERT_TRUE(eventually([&] { return rig.dis.count("LOC1") >= n + 20; }));
-  EXPECT_LT(std::abs(angle_diff_deg(rig.dis.latest("LOC1")->heading_deg, kCourseDeg)), 1.0);
+  // The final, deactivated ESPDU: on the runway (past the threshold, short of its far end),
+  // on the runway course, slower than on the approach.
+  const auto last = rig.dis.latest("LOC1");
+  ASSERT_TRUE(last && last->deactivated());
+  const Centreline end = centreline(last->lat_deg, last->lon_deg);
+  std::printf("LOC1 removed %.2f nm past the threshold, %.3f nm off the centreline, %.1f kt\n",
+              end.along_nm, end.cross_nm, units::mps_to_kt(last->ground_speed_mps()));
+  EXPECT_GT(end.along_nm, 0.0);
+  EXPECT_LT(end.along_nm, units::m_to_nm(units::ft_to_m(12079)));
+  EXPECT_LT(std::abs(end.cross_nm), 0.05);
+  EXPECT_LT(std::abs(angle_diff_deg(last->heading_deg, kCourseDeg)), 1.0);
+  EXPECT_THAT(c.request("POS LOC1"), StartsWith("ERR UNKNOWN_CALLSIGN "));
+  EXPECT_THAT(c.request("LIST"), Not(HasSubstr("LOC1")));
+  EXPECT_TRUE(rig.server->wait_for_log("LOC1 landed on KJFK/04L")) << rig.server->log();
   EXPECT_EQ(rig.dis.decode_errors(), 0u);
 }
 
