@@ -111,6 +111,31 @@ TEST(NavDatabase, BadInputNamesFileLineFieldAndValueAndChangesNothing) {
   EXPECT_EQ(db.fix_count(), 2u);
 }
 
+// Runway glide-slope keys (issue 10): gs_angle_deg, tch_ft, ils; ICAO defaults 3 deg / 50 ft.
+TEST(NavDatabase, RunwayGlideSlopeKeys) {
+  NavDatabase db;
+  db.load_yaml(
+      "airports:\n  - id: KYYY\n    lat: 40\n    lon: -73\n    runways:\n"
+      "      - {id: \"01\", lat: 40, lon: -73, true_course_deg: 10, gs_angle_deg: 3.5, tch_ft: 55}\n"
+      "      - {id: \"19\", lat: 40.1, lon: -73, true_course_deg: 190, ils: false}\n",
+      "gs.yaml");
+  const nav::Airport* a = db.airport("KYYY");
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(a->runway("01"), nullptr);
+  EXPECT_NEAR(units::rad_to_deg(a->runway("01")->gs_angle_rad), 3.5, 1e-12);
+  EXPECT_NEAR(units::m_to_ft(a->runway("01")->tch_m), 55.0, 1e-9);
+  EXPECT_TRUE(a->runway("01")->ils);
+  EXPECT_NEAR(units::rad_to_deg(a->runway("19")->gs_angle_rad), 3.0, 1e-12);
+  EXPECT_NEAR(units::m_to_ft(a->runway("19")->tch_m), 50.0, 1e-9);
+  EXPECT_FALSE(a->runway("19")->ils);
+  const std::string head = "airports:\n  - id: KZ\n    lat: 40\n    lon: -73\n    runways:\n"
+                           "      - {id: \"01\", lat: 40, lon: -73, true_course_deg: 10, ";
+  EXPECT_THROW(db.load_yaml(head + "gs_angle_deg: 9}\n", "bad.yaml"), Error);
+  EXPECT_THROW(db.load_yaml(head + "tch_ft: 300}\n", "bad.yaml"), Error);
+  EXPECT_THROW(db.load_yaml(head + "ils: maybe}\n", "bad.yaml"), Error);
+  EXPECT_NE(db.airport("KYYY"), nullptr);  // a refused file changes nothing
+}
+
 TEST(NavDatabase, UnknownAndDuplicateKeysAreRefused) {
   EXPECT_EQ(error_of("fixes:\n  - {id: X, lat: 1, lon: 1, altitude: 3}\n"),
             "bad.yaml:2:29: fixes[0].altitude: unknown key (allowed: id, lat, lon, source, from, "
