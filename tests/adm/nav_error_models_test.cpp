@@ -318,5 +318,28 @@ TEST(IlsLocalizerError, BeamBendsAreSpatialWithTheirSigmaAndCorrelationDistance_
             IlsBeamProfile(p, 2, "KJFK/04L").bend_rad(s0));
 }
 
+// The glide-slope error [PROPOSED, glide_slope_error_params]: the indicated path lies
+// d (tan(gamma + B) - tan(gamma)) above the true one. With the ground bends off (sigma 0) only
+// the receiver bias B_A is left, so the displacement must be exactly that geometry; nothing
+// behind the antenna or beyond the 10 NM coverage.
+TEST(IlsGlideSlopeError, DisplacementGeometryAndCoverage) {
+  IlsErrorParams p = glide_slope_error_params();
+  EXPECT_NEAR(units::rad_to_deg(p.ground_sigma_rad), 0.05, 1e-12);
+  EXPECT_NEAR(units::m_to_nm(p.range_max_m), 10.0, 1e-12);
+  p.ground_sigma_rad = 0.0;  // a flat profile: only the receiver bias
+  const IlsBeamProfile flat(p, 3, "KJFK/04L/GS");
+  const IlsGlideSlopeError e(p, 3, 42);
+  const double gs = units::deg_to_rad(3.0), b = e.airborne_rad();
+  EXPECT_NE(b, 0.0);
+  EXPECT_LT(std::abs(b), 5 * p.air_sigma_rad);
+  const double d = units::nm_to_m(5.0);
+  EXPECT_NEAR(e.displacement_m(flat, d, gs), d * (std::tan(gs + b) - std::tan(gs)), 1e-9);
+  EXPECT_EQ(e.displacement_m(flat, -10.0, gs), 0.0);
+  EXPECT_EQ(e.displacement_m(flat, units::nm_to_m(10.5), gs), 0.0);
+  // Independent of the localizer's receiver draw (its own stream): another aircraft differs.
+  EXPECT_NE(IlsGlideSlopeError(p, 3, 43).airborne_rad(), b);
+  EXPECT_EQ(IlsGlideSlopeError(p, 3, 42).airborne_rad(), b);
+}
+
 }  // namespace
 }  // namespace tgf
