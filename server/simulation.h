@@ -156,6 +156,8 @@ class Simulation final : public CommandHandler {
   /// Where the running command came from, for the journal: "scenario", "control" or "api".
   const char* source_ = "api";
   void step_and_encode(std::size_t begin, std::size_t end, unsigned worker);
+  /// Removes the aircraft whose landing roll is over (Aircraft::rollout_finished).
+  void remove_landed();
   void poll_exercise_control();
   void periodic_outputs(Clock::time_point now);
 
