@@ -31,6 +31,8 @@ struct Airspace {
   nav::NavDatabase navdb;
   NavChoice nav;
   std::map<std::string, NavChoice> nav_overrides;
+  bool speed_limit_250kt = true;             ///< the scenario's rule for new flights' schedules
+  CreSpeed cre_speed = CreSpeed::initial;    ///< what CRE's speed means (scenario.h)
 };
 
 }  // namespace tgf::server

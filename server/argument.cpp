@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "adm/guidance/lateral/route_text.h"
+#include "core/error.h"
 #include "core/units.h"
 
 namespace tgf::server {
@@ -190,6 +192,96 @@ bool speed(std::string_view text, SpeedTarget& out, std::string& why) {
   return true;
 }
 
+bool alt_restriction(std::string_view text, AltitudeRestrictionArg& out, std::string& why) {
+  double h = 0.0;
+  std::string plain_why;
+  if (altitude_m(text, h, plain_why)) {  // 5000, FL100, F100: at
+    out = {AltitudeRestrictionArg::Kind::at, h, h, upper(text).starts_with("F")};
+    return true;
+  }
+  guidance::Constraints c;
+  try {
+    guidance::parse_altitude_restriction(upper(text), c);
+  } catch (const Error& e) {
+    why = quoted(text) + " is not a crossing altitude (5000, A5000 or 5000+, B5000 or 5000-, " +
+          "FL100/FL140): " + e.what();
+    return false;
+  }
+  using K = AltitudeRestrictionArg::Kind;
+  switch (c.altitude) {
+    case guidance::AltitudeConstraint::none:
+      why = quoted(text) + " is not a crossing altitude";
+      return false;
+    case guidance::AltitudeConstraint::at:
+      out = {K::at, c.alt_m, c.alt_m, c.flight_level};
+      break;
+    case guidance::AltitudeConstraint::at_or_above:
+      out = {K::at_or_above, c.alt_m, 0.0, c.flight_level};
+      break;
+    case guidance::AltitudeConstraint::at_or_below:
+      out = {K::at_or_below, 0.0, c.alt_m, c.flight_level};
+      break;
+    case guidance::AltitudeConstraint::window:
+      out = {K::window, c.alt_m, c.alt_upper_m, c.flight_level};
+      break;
+  }
+  const double lo = units::ft_to_m(kLimits.min_alt_ft), hi = units::ft_to_m(kLimits.max_alt_ft);
+  for (double v : {out.lo_m, out.hi_m}) {
+    if (v != 0.0 && !(v >= lo && v <= hi)) {
+      why = fmt::format("{} is out of range [{}, {}] ft", quoted(text), kLimits.min_alt_ft,
+                        kLimits.max_alt_ft);
+      return false;
+    }
+  }
+  return true;
+}
+
+bool speed_command(std::string_view text, SpeedTarget& out, std::string& why) {
+  const std::string u = upper(text);
+  if (u == "SCHED") {
+    out = SpeedTarget::schedule();
+    return true;
+  }
+  const auto slash = u.find('/');
+  if (slash == std::string::npos) return speed(text, out, why);
+  SpeedTarget cas, mach;
+  if (!speed(u.substr(0, slash), cas, why) || !speed(u.substr(slash + 1), mach, why)) {
+    why += " (a CAS/Mach pair is 280/M.78)";
+    return false;
+  }
+  if (cas.is_mach() || !mach.is_mach()) {
+    why = quoted(text) + " is not a CAS/Mach pair (kt CAS first, then the Mach: 280/M.78)";
+    return false;
+  }
+  out = SpeedTarget::cas_mach(cas.value, mach.value);
+  return true;
+}
+
+bool route_token(std::string_view text, ArgValue& out, std::string& why) {
+  const std::string u = upper(text);
+  if (u.size() > kLimits.max_route_token_chars) {
+    why = fmt::format("{} is longer than {} characters", quoted(text),
+                      kLimits.max_route_token_chars);
+    return false;
+  }
+  for (const char ch : u) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (!(std::isupper(c) || std::isdigit(c) || std::string_view("_/:.+-=@").find(ch) !=
+                                                    std::string_view::npos)) {
+      why = quoted(text) + " is not a route token (a waypoint with /restrictions and :options, "
+                           "e.g. JFK090020/A5000/210)";
+      return false;
+    }
+  }
+  if (!std::isupper(static_cast<unsigned char>(u[0])) &&
+      !std::isdigit(static_cast<unsigned char>(u[0]))) {
+    why = quoted(text) + " does not start with a waypoint name";
+    return false;
+  }
+  out = u;
+  return true;
+}
+
 bool heading_rad(std::string_view text, double& out, std::string& why) {
   double deg = 0.0;
   if (!number_in(text, 0.0, 360.0, "degrees", deg, why)) return false;
@@ -239,6 +331,12 @@ std::string_view to_string(ArgType type) {
       return "TEXT|JSON";
     case ArgType::token:
       return "token";
+    case ArgType::alt_restriction:
+      return "alt";
+    case ArgType::speed_command:
+      return "spd";
+    case ArgType::route_token:
+      return "wpt";
   }
   return "?";
 }
@@ -365,6 +463,20 @@ bool parse_argument(ArgType type, std::string_view text, ArgValue& out, std::str
       }
       out = std::string(text);
       return true;
+    case ArgType::alt_restriction: {
+      AltitudeRestrictionArg a;
+      if (!alt_restriction(text, a, why)) return false;
+      out = a;
+      return true;
+    }
+    case ArgType::speed_command: {
+      SpeedTarget s;
+      if (!speed_command(text, s, why)) return false;
+      out = s;
+      return true;
+    }
+    case ArgType::route_token:
+      return route_token(text, out, why);
   }
   why = "unknown argument type";
   return false;

@@ -15,6 +15,12 @@
 ///   speed      knots CAS (250), Mach as M0.78, M.78, M78 (hundredths) or a bare number < 1
 ///   vs         ft/min, signed (-1500); climb rate: ft/min, magnitude (sign ignored)
 ///   squawk     exactly four octal digits (0-7)
+///   crossing altitude  5000 / FL100 (at), A5000 / 5000+ (at or above), B5000 / 5000- (at or
+///              below), FL100/FL140 (window, lower first): adm route_text.h's grammar
+///   SPD speed  a speed as above, a CAS/Mach pair 280/M.78 (the CAS below the crossover, the
+///              Mach above), or SCHED (the type's BADA schedule)
+///   route token  a waypoint with its restrictions and options, JFK090020/A5000/210, DPK:FO
+///              (checked here for its characters; route_text.h parses it against the nav data)
 /// Ranges are plausibility limits (kLimits below); the aircraft type's own envelope is checked
 /// by the simulation's handler. Tested in tests/server/argument_test.cpp.
 
@@ -48,6 +54,9 @@ enum class ArgType {
   verb,            ///< a command name (HELP's argument)
   format,          ///< TEXT or JSON
   token,           ///< printable text without spaces (AUTH)
+  alt_restriction,  ///< crossing altitude: 5000, A5000/5000+, B5000/5000-, FL100/FL140 (10.3)
+  speed_command,    ///< SPD: a speed, a CAS/Mach pair 280/M.78, or SCHED (the type's schedule)
+  route_token,      ///< a ROUTE token: fix[/alt[/alt]][/spd]{:option} (route_text.h grammar)
 };
 
 /// '*' in a wind altitude: the wind applies at every altitude.
@@ -57,7 +66,7 @@ struct AllAltitudes {
 
 /// A parsed argument. monostate: an optional argument that was omitted.
 using ArgValue = std::variant<std::monostate, std::string, double, SpeedTarget, TurnDirection,
-                              std::uint16_t, ReplyFormat, AllAltitudes>;
+                              std::uint16_t, ReplyFormat, AllAltitudes, AltitudeRestrictionArg>;
 
 /// Plausibility limits of the parsers, in the units the user types. [PROPOSED] engineering
 /// choices (the seed has no command language); the type's envelope is the handler's check.
@@ -66,6 +75,7 @@ struct ArgLimits {
   std::size_t max_type_chars = 8;      ///< ICAO designators are 2-4, BADA codes 6
   std::size_t max_waypoint_chars = 12;
   std::size_t max_token_chars = 128;
+  std::size_t max_route_token_chars = 48;  ///< a fix, two altitudes, a speed and options
   double min_alt_ft = -2000.0;  ///< below the Dead Sea shore (-1410 ft)
   double max_alt_ft = 65000.0;  ///< below the top of the modelled ISA, 20 km (65617 ft)
   double min_cas_kt = 30.0;     ///< below any aeroplane's stall speed

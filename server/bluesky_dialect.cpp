@@ -165,6 +165,8 @@ void normalise_arguments(const CommandSpec& spec, std::vector<std::string>& args
       case ArgType::altitude:
       case ArgType::wind_altitude:
       case ArgType::speed:
+      case ArgType::speed_command:
+      case ArgType::alt_restriction:
       case ArgType::vertical_speed:
       case ArgType::climb_rate:
       case ArgType::wind_speed:

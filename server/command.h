@@ -20,16 +20,31 @@
 
 namespace tgf::server {
 
-/// A speed target: calibrated airspeed or Mach number, as the pilot gave it.
+/// A speed target: calibrated airspeed or Mach number, as the pilot gave it; SPD also takes a
+/// CAS/Mach pair (280/M.78) and the type's schedule (SCHED).
 struct SpeedTarget {
-  enum class Kind : std::uint8_t { cas, mach };
+  enum class Kind : std::uint8_t { cas, mach, cas_mach, schedule };
   Kind kind = Kind::cas;
-  double value = 0.0;  ///< CAS [m/s] when kind == cas, Mach [-] when kind == mach
+  double value = 0.0;  ///< CAS [m/s] when kind == cas or cas_mach, Mach [-] when kind == mach
+  double pair_mach = 0.0;  ///< cas_mach: the Mach of the pair
 
-  static SpeedTarget cas_mps(double v) { return {Kind::cas, v}; }
-  static SpeedTarget mach(double m) { return {Kind::mach, m}; }
+  static SpeedTarget cas_mps(double v) { return {Kind::cas, v, 0.0}; }
+  static SpeedTarget mach(double m) { return {Kind::mach, m, 0.0}; }
+  static SpeedTarget cas_mach(double cas, double m) { return {Kind::cas_mach, cas, m}; }
+  static SpeedTarget schedule() { return {Kind::schedule, 0.0, 0.0}; }
   bool is_mach() const { return kind == Kind::mach; }
   bool operator==(const SpeedTarget&) const = default;
+};
+
+/// A crossing altitude restriction as typed (ADDWPT, CROSS): at (5000), at or above (A5000,
+/// 5000+), at or below (B5000, 5000-) or a window (FL100/FL140). Seed 10.3.
+struct AltitudeRestrictionArg {
+  enum class Kind : std::uint8_t { at, at_or_above, at_or_below, window };
+  Kind kind = Kind::at;
+  double lo_m = 0.0;  ///< at, at or above, window: the altitude / lower limit
+  double hi_m = 0.0;  ///< at, at or below, window: the altitude / upper limit
+  bool flight_level = false;  ///< typed as flight levels
+  bool operator==(const AltitudeRestrictionArg&) const = default;
 };
 
 /// Which way to turn onto a new heading.
@@ -97,10 +112,18 @@ struct DefineWaypoint {
 /// ADDWPT: append a waypoint to an aircraft's route, with optional crossing altitude and speed.
 struct AddWaypoint {
   std::string callsign, waypoint;
-  std::optional<double> alt_m;
-  std::optional<SpeedTarget> speed;
+  std::optional<AltitudeRestrictionArg> alt;
+  std::optional<SpeedTarget> speed;  ///< CAS or Mach at the waypoint
 };
-/// ROUTE: replace an aircraft's route with these waypoints, in order.
+/// CROSS: a crossing restriction at a fix of the present route, ahead of the aircraft (ATC's
+/// "cross X at or above 5,000"); replaces that fix's restriction.
+struct CrossFix {
+  std::string callsign, fix;
+  AltitudeRestrictionArg alt;
+  std::optional<SpeedTarget> speed;  ///< CAS or Mach at the fix
+};
+/// ROUTE: replace an aircraft's route with these waypoints, in order; each token may carry
+/// restrictions (JFK090020/A5000/210, route_text.h).
 struct AssignRoute {
   std::string callsign;
   std::vector<std::string> waypoints;
@@ -165,7 +188,7 @@ struct Quit {};
 using Command =
     std::variant<CreateAircraft, DeleteAircraft, QueryPosition, SetHeading, SetAltitude, SetSpeed,
                  SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint, AddWaypoint, AssignRoute,
-                 DirectTo, CaptureRoute, InterceptRoute, FlyIls, SetWind, Pause, Resume, SetRate,
+                 DirectTo, CrossFix, CaptureRoute, InterceptRoute, FlyIls, SetWind, Pause, Resume, SetRate,
                  ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit>;
 
 /// True for the commands a control session answers itself (HELP, FORMAT, AUTH, QUIT: scope

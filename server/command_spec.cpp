@@ -67,6 +67,7 @@ consteval bool yields(ArgType type) {
     case ArgType::waypoint:
     case ArgType::verb:
     case ArgType::token:
+    case ArgType::route_token:
       return std::is_same_v<V, std::string>;
     case ArgType::latitude:
     case ArgType::longitude:
@@ -80,7 +81,10 @@ consteval bool yields(ArgType type) {
     case ArgType::rate:
       return std::is_same_v<V, double>;
     case ArgType::speed:
+    case ArgType::speed_command:
       return std::is_same_v<V, SpeedTarget>;
+    case ArgType::alt_restriction:
+      return std::is_same_v<V, AltitudeRestrictionArg>;
     case ArgType::turn:
       return std::is_same_v<V, TurnDirection>;
     case ArgType::squawk:
@@ -186,8 +190,11 @@ constexpr std::array kTable = {
              arg<&CreateAircraft::alt_m>("alt", A::altitude),
              arg<&CreateAircraft::speed>("spd", A::speed)},
     .help = "Create an aircraft at a position, flying a heading (deg true) at an altitude (ft or "
-            "FLnnn) and speed (kt CAS or Mach M0.78). Refused if the callsign exists, the type "
-            "is unknown or the altitude or speed is outside the type's envelope.",
+            "FLnnn) and speed (kt CAS or Mach M0.78). The speed is where it starts: it then "
+            "flies its type's schedule until a SPD (scenario key cre_speed: selected keeps it "
+            "as the selected speed, as BlueSky and .scn files do). Refused if the callsign "
+            "exists, the type is unknown or the altitude or speed is outside the type's "
+            "envelope.",
     .example = "CRE KLM123 A320 52.3 4.76 90 FL240 280"}),
   declare<&commands::remove>({
     .verb = "DEL", .aliases = {"DELETE"}, .group = "Traffic",
@@ -197,7 +204,10 @@ constexpr std::array kTable = {
   declare<&commands::position>({
     .verb = "POS", .group = "Traffic",
     .args = {arg<&QueryPosition::callsign>("callsign", A::callsign)},
-    .help = "Report an aircraft's position, altitude, speeds, heading and active modes.",
+    .help = "Report an aircraft's position, altitude, speeds, heading and active modes; on a "
+            "route with crossing restrictions also the vertical guidance: its phase (climb, "
+            "level to TOD, descent path, level), the restriction ahead and its distance, the "
+            "top of descent, and a restriction it will miss and by how much.",
     .example = "POS KLM123"}),
   declare<&commands::list>({
     .verb = "LIST", .group = "Traffic",
@@ -223,8 +233,11 @@ constexpr std::array kTable = {
   declare<&commands::speed>({
     .verb = "SPD", .aliases = {"SPEED"}, .group = "Autopilot",
     .args = {arg<&SetSpeed::callsign>("callsign", A::callsign),
-             arg<&SetSpeed::speed>("spd", A::speed)},
-    .help = "Fly a speed: kt CAS (250) or Mach (M0.78). Refused outside the type's envelope.",
+             arg<&SetSpeed::speed>("spd", A::speed_command)},
+    .help = "Fly a speed: kt CAS (250), Mach (M0.78), a CAS/Mach pair (280/M.78: the CAS below "
+            "the crossover altitude, the Mach above) or SCHED (the type's BADA climb, cruise and "
+            "descent schedule, with the 250 kt below 10,000 ft rule). Refused outside the "
+            "type's envelope.",
     .example = "SPD KLM123 M0.78"}),
   declare<&commands::vertical_speed>({
     .verb = "VS", .aliases = {"VSPD"}, .group = "Autopilot",
@@ -255,17 +268,20 @@ constexpr std::array kTable = {
     .verb = "ADDWPT", .group = "Route",
     .args = {arg<&AddWaypoint::callsign>("callsign", A::callsign),
              arg<&AddWaypoint::waypoint>("wpt", A::waypoint),
-             arg<&AddWaypoint::alt_m>("alt", A::altitude, kOptional),
+             arg<&AddWaypoint::alt>("alt", A::alt_restriction, kOptional),
              arg<&AddWaypoint::speed>("spd", A::speed, kOptional)},
-    .help = "Append a waypoint to the route, with an optional altitude and speed at it (leave "
-            "the altitude empty to give only a speed: ADDWPT KLM123 SPY,,250).",
+    .help = "Append a waypoint to the route, with an optional crossing restriction that is "
+            "flown: altitude at (5000, FL100), at or above (A5000, 5000+), at or below (B5000, "
+            "5000-) or a window (FL100/FL140), speed kt CAS (210) or Mach (M.78). Leave the "
+            "altitude empty to give only a speed: ADDWPT KLM123 SPY,,250.",
     .example = "ADDWPT KLM123 SPY FL100 250"}),
   declare<&commands::assign_route>({
     .verb = "ROUTE", .aliases = {"RTE"}, .group = "Route",
     .args = {arg<&AssignRoute::callsign>("callsign", A::callsign),
-             arg<&AssignRoute::waypoints>("wpt", A::waypoint, kRepeats)},
+             arg<&AssignRoute::waypoints>("wpt", A::route_token, kRepeats)},
     .help = "Replace the route with these waypoints, in order; capture it with CAPTURE or "
-            "INTERCEPT.",
+            "INTERCEPT. A waypoint may carry its crossing restriction, flown as ADDWPT's: "
+            "JFK090020/A5000/210, CCC/FL100/FL140/M.78.",
     .example = "ROUTE KLM123 SPY EEL TOPPA"}),
   declare<&commands::direct_to>({
     .verb = "DIRECT", .aliases = {"DCT", "DIRTO"}, .group = "Route",
@@ -274,6 +290,16 @@ constexpr std::array kTable = {
     .help = "Direct route capture: fly direct to a waypoint of the route, skipping those before "
             "it, then follow the route.",
     .example = "DIRECT KLM123 EEL"}),
+  declare<&commands::cross_fix>({
+    .verb = "CROSS", .group = "Route",
+    .args = {arg<&CrossFix::callsign>("callsign", A::callsign),
+             arg<&CrossFix::fix>("fix", A::waypoint),
+             arg<&CrossFix::alt>("alt", A::alt_restriction),
+             arg<&CrossFix::speed>("spd", A::speed, kOptional)},
+    .help = "Cross a fix of the route ahead at an altitude (the forms of ADDWPT: 5000, A5000, "
+            "B5000, FL100/FL140) and optionally a speed (kt CAS or Mach); replaces that fix's "
+            "restriction. Flown from the top of descent on the seed's path (10.3).",
+    .example = "CROSS KLM123 SPY A5000 250"}),
   declare<&commands::capture_route>({
     .verb = "CAPTURE", .group = "Route",
     .args = {arg<&CaptureRoute::callsign>("callsign", A::callsign)},

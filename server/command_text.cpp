@@ -28,8 +28,35 @@ std::string fpm(double mps) {
   return number(units::mps_to_fpm(mps), 6);
 }
 std::string speed(const SpeedTarget& s) {
-  return s.is_mach() ? fmt::format("M{}", number(s.value, 10))
-                     : number(units::mps_to_kt(s.value), 6);
+  switch (s.kind) {
+    case SpeedTarget::Kind::mach:
+      return fmt::format("M{}", number(s.value, 10));
+    case SpeedTarget::Kind::cas_mach:
+      return fmt::format("{}/M{}", number(units::mps_to_kt(s.value), 6), number(s.pair_mach, 10));
+    case SpeedTarget::Kind::schedule:
+      return "SCHED";
+    case SpeedTarget::Kind::cas:
+      break;
+  }
+  return number(units::mps_to_kt(s.value), 6);
+}
+// Whole feet or flight levels, as the restriction grammar reads them.
+std::string restriction(const AltitudeRestrictionArg& a) {
+  const auto one = [&](double m) {
+    return a.flight_level ? fmt::format("FL{:.0f}", units::m_to_ft(m) / 100.0)
+                          : fmt::format("{:.0f}", units::m_to_ft(m));
+  };
+  switch (a.kind) {
+    case AltitudeRestrictionArg::Kind::at_or_above:
+      return "A" + one(a.lo_m);
+    case AltitudeRestrictionArg::Kind::at_or_below:
+      return "B" + one(a.hi_m);
+    case AltitudeRestrictionArg::Kind::window:
+      return one(a.lo_m) + "/" + one(a.hi_m);
+    case AltitudeRestrictionArg::Kind::at:
+      break;
+  }
+  return one(a.lo_m);
 }
 
 struct Writer {
@@ -67,8 +94,13 @@ struct Writer {
   }
   std::string operator()(const AddWaypoint& c) const {
     std::string s = fmt::format("ADDWPT {},{}", c.callsign, c.waypoint);
-    if (c.alt_m || c.speed) s += fmt::format(",{}", c.alt_m ? ft(*c.alt_m) : std::string{});
+    if (c.alt || c.speed) s += fmt::format(",{}", c.alt ? restriction(*c.alt) : std::string{});
     if (c.speed) s += fmt::format(",{}", speed(*c.speed));
+    return s;
+  }
+  std::string operator()(const CrossFix& c) const {
+    std::string s = fmt::format("CROSS {} {} {}", c.callsign, c.fix, restriction(c.alt));
+    if (c.speed) s += fmt::format(" {}", speed(*c.speed));
     return s;
   }
   std::string operator()(const AssignRoute& c) const {

@@ -10,6 +10,7 @@
 
 #include "adm/aircraft.h"
 #include "adm/guidance/route_guidance.h"
+#include "adm/guidance/vertical/vertical_guidance.h"
 #include "dis/entity_updater.h"
 
 namespace tgf::server {
@@ -22,12 +23,14 @@ struct Flight {
       : callsign(std::move(callsign_)),
         aircraft(model, initial, env),
         guidance(nav, callsign, model.dt_s()),
+        vertical(model.type(), model.global()),
         dis(dis_settings, entity_number_, entity_type, callsign),
         entity_number(entity_number_) {}
 
   std::string callsign;
   Aircraft aircraft;
   guidance::RouteGuidance guidance;  ///< navigation errors + lateral route guidance (seed 8, 9)
+  vertical::VerticalGuidance vertical;  ///< the route's crossing restrictions flown (seed 10.3)
   dis::EntityUpdater dis;
   std::uint16_t entity_number;
   dis::Transponder transponder;

@@ -46,6 +46,17 @@ void navigation(const Field& n, NavChoice& choice) {
   if (n["fte"]) choice.fte = n["fte"].choice(nav::kFteKindNames);
 }
 
+// A route entry: a waypoint token (JFK090020/A5000/210, route_text.h), or a mapping
+// {fix: JFK090020, alt: A5000, spd: 210} written as that token.
+std::string route_token(const Field& w) {
+  if (!w.is_map()) return w.text();
+  w.allow_keys({"fix", "alt", "spd"});
+  std::string tok = w["fix"].nonempty_text();
+  if (w["alt"] || w["spd"]) tok += "/" + (w["alt"] ? w["alt"].text() : std::string());
+  if (w["spd"]) tok += "/" + w["spd"].text();
+  return tok;
+}
+
 }  // namespace
 
 Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
@@ -57,7 +68,9 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
     if (root["name"]) s.name = root["name"].text();
 
     if (const Field env = root["environment"]) {
-      env.allow_keys({"isa_dev_K", "winds", "navigation"});
+      env.allow_keys({"isa_dev_K", "winds", "navigation", "speed_limit_250kt", "cre_speed"});
+      if (env["speed_limit_250kt"]) s.speed_limit_250kt = env["speed_limit_250kt"].boolean();
+      if (env["cre_speed"]) s.cre_speed = env["cre_speed"].choice(kCreSpeedNames);
       if (env["navigation"]) navigation(env["navigation"], s.nav);
       if (env["isa_dev_K"]) s.isa_dev_K = env["isa_dev_K"].number(-60.0, 60.0, "K");
       if (const Field winds = env["winds"]) {
@@ -110,7 +123,7 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
           const auto wpts = r.items();
           if (wpts.empty()) r.fail("expected a list of waypoints");
           std::string line = "ROUTE " + cs;
-          for (const Field& w : wpts) line += " " + w.text();
+          for (const Field& w : wpts) line += " " + route_token(w);
           add(t, r, line);
         }
         if (a["cleared_alt"]) add(t, a["cleared_alt"], "ALT " + cs + " " + a["cleared_alt"].text());
@@ -154,6 +167,7 @@ Scenario load_scenario_file(const std::filesystem::path& path, bool strict) {
     s.warnings = std::move(script.warnings);
     s.summary = std::move(script.summary);
     s.lenient = !strict;
+    s.cre_speed = CreSpeed::selected;  // BlueSky's CRE: the speed is the selected speed
     return s;
   }
   if (ext == ".yaml" || ext == ".yml") {

@@ -18,6 +18,7 @@
 
 #include "adm/dynamics/wind_field.h"
 #include "adm/guidance/route_guidance.h"
+#include "core/enum_names.h"
 #include "server/scenario_script.h"
 
 namespace tgf::server {
@@ -29,6 +30,13 @@ struct NavChoice {
   bool ils_error = false;  ///< ILS localizer beam bends + receiver bias on the localizer
 };
 
+/// What a CRE's speed means after the aircraft is created: `initial` (the speed it starts at;
+/// it then flies its type's schedule until a SPD, as a pilot flies "normal speed" until ATC
+/// assigns one) or `selected` (held as if a SPD gave it: BlueSky's CRE, tgf before issue 11).
+enum class CreSpeed : std::uint8_t { initial, selected };
+inline constexpr EnumNames<CreSpeed, 2> kCreSpeedNames{
+    {{{CreSpeed::initial, "initial"}, {CreSpeed::selected, "selected"}}}};
+
 struct Scenario {
   std::string name;
   double isa_dev_K = 0.0;                  ///< ISA temperature offset [K]
@@ -37,6 +45,11 @@ struct Scenario {
   /// and the per-aircraft overrides by callsign.
   NavChoice nav;
   std::map<std::string, NavChoice> nav_overrides;
+  /// The 250 kt below 10,000 ft rule on the speed schedules (environment.speed_limit_250kt;
+  /// vertical/speed_limit.h); a commanded speed is flown as given either way.
+  bool speed_limit_250kt = true;
+  /// environment.cre_speed (YAML; default initial); a .scn keeps BlueSky's meaning (selected).
+  CreSpeed cre_speed = CreSpeed::initial;
   std::vector<ScenarioEntry> entries;  ///< sorted by time (stable)
   std::vector<std::string> warnings;   ///< skipped lines of a .scn
   std::string summary;                 ///< a .scn's summary line (lines read, run, skipped)

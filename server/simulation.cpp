@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "server/command_spec.h"
+#include "server/commands/vertical_report.h"
 #include "dis/timestamp.h"
 
 namespace tgf::server {
@@ -74,6 +75,8 @@ void Simulation::load(const Scenario& scenario) {
   airspace_.env.dT_K = scenario.isa_dev_K;
   airspace_.nav = scenario.nav;
   airspace_.nav_overrides = scenario.nav_overrides;
+  airspace_.speed_limit_250kt = scenario.speed_limit_250kt;
+  airspace_.cre_speed = scenario.cre_speed;
   airspace_.wind_layers = scenario.winds;
   airspace_.wind = airspace_.wind_layers.empty() ? dynamics::WindField{}
                                                  : dynamics::WindField(airspace_.wind_layers);
@@ -127,10 +130,12 @@ void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned wo
     Flight& f = traffic_[i];
     if (stepping) {
       f.guidance.update(f.aircraft, env);
+      f.vertical.update(f.aircraft, f.guidance.manager(), f.guidance.last_input(), env.dT_K);
       if (f.aircraft.step(env) != dynamics::StepStatus::ok) {
         ++f.non_finite_steps;
         ++tallies_[worker].non_finite;
       }
+      if (f.vertical.new_miss()) ++tallies_[worker].new_misses;
     }
     dis_.encode(worker, f, env, tick_frame_, tick_dis_time_s_, tick_past_hour_s_);
   }
@@ -157,6 +162,7 @@ void Simulation::tick() {
   pool_.parallel_for(traffic_.size(), kChunk, [this](std::size_t b, std::size_t e, unsigned w) {
     step_and_encode(b, e, w);
   });
+  report_new_misses();
   const TrafficDelta sent = dis_.send();
   run_.stats.record_traffic(sent.pdus, sent.bytes, sent.send_errors);
   if (!run_.stopped()) {
@@ -168,6 +174,18 @@ void Simulation::tick() {
     trace_->flush();
     next_trace_s_ += config_.trace_interval_s;
     if (next_trace_s_ <= run_.sim_time_s) next_trace_s_ = run_.sim_time_s + config_.trace_interval_s;
+  }
+}
+
+void Simulation::report_new_misses() {
+  std::uint64_t n = 0;
+  for (auto& t : tallies_) n += std::exchange(t.new_misses, 0);
+  if (n == 0) return;  // the scan runs only on a tick that predicted a new miss
+  for (auto& f : traffic_.flights()) {
+    if (!f->vertical.new_miss()) continue;
+    spdlog::warn("t={:.1f}s {}: {}", run_.sim_time_s, f->callsign,
+                 commands::restriction_miss_text(*f));
+    f->vertical.clear_new_miss();
   }
 }
 

@@ -96,6 +96,8 @@ class Simulation final : public CommandHandler {
   void tick();
   /// Sends the final deactivated PDUs for every aircraft.
   void deactivate_all();
+  /// Logs each restriction a flight newly will miss (once per fix; after the parallel step).
+  void report_new_misses();
 
   CommandQueue& commands() { return queue_; }
   /// Applies one command through its table entry's handler (command_spec.h); a session verb
@@ -116,6 +118,7 @@ class Simulation final : public CommandHandler {
   // Per-worker tallies, each on its own cache line.
   struct alignas(64) WorkerTally {
     std::uint64_t non_finite = 0;
+    std::uint64_t new_misses = 0;  ///< flights whose planner newly predicts a missed restriction
   };
 
   /// What the verbs' handlers see (server/commands/command_context.h).

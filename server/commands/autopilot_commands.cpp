@@ -51,7 +51,10 @@ Reply altitude(const SetAltitude& c, SimulationContext& ctx) {
     return Reply::error(ErrorCode::rejected, fmt_alt(c.alt_m) + " is above the " + t.code +
                                                  " ceiling of " + fmt_alt(ceiling));
   f->aircraft.command_altitude(c.alt_m, c.rate_mps);
-  return Reply::success(c.callsign + " altitude " + fmt_alt(c.alt_m));
+  const bool had = f->vertical.target().active && !f->vertical.altitudes_suspended();
+  f->vertical.suspend_altitudes();  // ATC's altitude cancels the route's (vertical_guidance.h)
+  return Reply::success(c.callsign + " altitude " + fmt_alt(c.alt_m) +
+                        (had ? " (route altitude restrictions cancelled)" : ""));
 }
 
 Reply speed(const SetSpeed& c, SimulationContext& ctx) {
@@ -67,10 +70,22 @@ Reply speed(const SetSpeed& c, SimulationContext& ctx) {
                                           ac.state().mass_kg, ctx.airspace.env.dT_K))
       return Reply::error(ErrorCode::rejected, *why);
   }
-  if (c.speed.is_mach())
-    ac.command_speed_mach(c.speed.value);
-  else
-    ac.command_speed_cas(c.speed.value);
+  switch (c.speed.kind) {
+    case SpeedTarget::Kind::mach:
+      ac.command_speed_mach(c.speed.value);
+      break;
+    case SpeedTarget::Kind::cas_mach:
+      ac.command_speed_cas_mach(c.speed.value, c.speed.pair_mach);
+      break;
+    case SpeedTarget::Kind::schedule:
+      ac.command_speed_schedule();
+      break;
+    case SpeedTarget::Kind::cas:
+      ac.command_speed_cas(c.speed.value);
+      break;
+  }
+  // ATC's speed cancels the route's speed restrictions; SCHED (resume normal speed) keeps them.
+  if (c.speed.kind != SpeedTarget::Kind::schedule) f->vertical.suspend_speeds();
   return Reply::success(c.callsign + " speed " + fmt_speed(c.speed));
 }
 
@@ -86,6 +101,7 @@ Reply vertical_speed(const SetVerticalSpeed& c, SimulationContext& ctx) {
   const double h = ac.state().position.h_m;
   if (c.vs_mps == 0.0) {
     ac.command_altitude(h);
+    f->vertical.suspend_altitudes();  // ATC's vertical speed cancels the route's altitudes
     return Reply::success(c.callsign + " vertical speed 0 ft/min: level at " + fmt_alt(h));
   }
   const double to_go_m = ac.targets().h_m - h;
@@ -101,6 +117,7 @@ Reply vertical_speed(const SetVerticalSpeed& c, SimulationContext& ctx) {
     ac.command_altitude(limit_m, c.vs_mps);
   }
   ac.command_vertical_speed(c.vs_mps);
+  f->vertical.suspend_altitudes();
   char b[64];
   std::snprintf(b, sizeof b, "%s vertical speed %.0f ft/min", c.callsign.c_str(),
                 mps_to_fpm(c.vs_mps));

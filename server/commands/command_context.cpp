@@ -1,5 +1,6 @@
 #include "server/commands/command_context.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -38,17 +39,32 @@ std::string fmt_kt(double v_mps) {
 }
 
 std::string fmt_speed(const SpeedTarget& s) {
-  if (!s.is_mach()) return fmt_kt(s.value) + " CAS";
-  char b[32];
-  std::snprintf(b, sizeof b, "M%.3f", s.value);
-  return b;
+  char b[48];
+  switch (s.kind) {
+    case SpeedTarget::Kind::cas:
+      break;
+    case SpeedTarget::Kind::mach:
+      std::snprintf(b, sizeof b, "M%.3f", s.value);
+      return b;
+    case SpeedTarget::Kind::cas_mach:
+      std::snprintf(b, sizeof b, "%.0f kt CAS / M%.3f", mps_to_kt(s.value), s.pair_mach);
+      return b;
+    case SpeedTarget::Kind::schedule:
+      return "schedule";
+  }
+  return fmt_kt(s.value) + " CAS";
 }
 
 std::optional<std::string> speed_outside_envelope(const perf::AircraftType& t,
                                                   const perf::GlobalParams& g, const SpeedTarget& s,
                                                   double h_m, double mass_kg, double dT_K) {
+  if (s.kind == SpeedTarget::Kind::schedule) return std::nullopt;  // inside by construction
   const auto c = atmosphere::conditions(h_m, dT_K);
-  const double cas = s.is_mach() ? atmosphere::mach_to_cas(s.value, c) : s.value;
+  // A pair flies its CAS below the crossover and its Mach above: the lower of the two here.
+  const double cas = s.is_mach() ? atmosphere::mach_to_cas(s.value, c)
+                     : s.kind == SpeedTarget::Kind::cas_mach
+                         ? std::min(s.value, atmosphere::mach_to_cas(s.pair_mach, c))
+                         : s.value;
   const double vmin = perf::min_speed_cas_mps(t, g, perf::Config::clean, mass_kg, h_m, dT_K);
   const double vmax = perf::max_speed_cas_mps(t, h_m, dT_K);
   if (cas < vmin || cas > vmax * (1.0 + 1e-9)) {

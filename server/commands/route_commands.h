@@ -1,6 +1,8 @@
 #pragma once
 /// The route verbs (seed 8.3; command_spec.cpp has their declarations): DEFWPT, ADDWPT, ROUTE,
-/// DIRECT, CAPTURE, INTERCEPT, ILS. Tested in tests/server/route_commands_test.cpp.
+/// DIRECT, CROSS, CAPTURE, INTERCEPT, ILS. The
+/// crossing restrictions of ADDWPT, ROUTE and CROSS are flown by the flight's
+/// vertical::VerticalGuidance. Tested in tests/server/route_commands_test.cpp.
 
 #include "server/command.h"
 #include "server/commands/command_context.h"
@@ -12,6 +14,7 @@ Reply define_waypoint(const DefineWaypoint& c, SimulationContext& ctx);
 Reply add_waypoint(const AddWaypoint& c, SimulationContext& ctx);
 Reply assign_route(const AssignRoute& c, SimulationContext& ctx);
 Reply direct_to(const DirectTo& c, SimulationContext& ctx);
+Reply cross_fix(const CrossFix& c, SimulationContext& ctx);
 Reply capture_route(const CaptureRoute& c, SimulationContext& ctx);
 Reply intercept_route(const InterceptRoute& c, SimulationContext& ctx);
 Reply fly_ils(const FlyIls& c, SimulationContext& ctx);

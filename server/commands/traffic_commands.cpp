@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "adm/guidance/localizer.h"
+#include "server/commands/vertical_report.h"
 
 namespace tgf::server::commands {
 namespace {
@@ -51,7 +52,15 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
     auto flight =
         std::make_unique<Flight>(c.callsign, model, x, env, ctx.dis_settings,
                                  traffic.next_entity_number(), ctx.dis.entity_type(*type), nav);
-    if (c.speed.is_mach()) flight->aircraft.command_speed_mach(c.speed.value);
+    vertical::SpeedLimitRule rule;
+    rule.enabled = ctx.airspace.speed_limit_250kt;
+    flight->aircraft.set_speed_limit_rule(rule);
+    // CRE's speed is where the aircraft starts; it then flies its schedule unless the scenario
+    // keeps BlueSky's meaning (the speed held as if SPD gave it). scenario.h CreSpeed.
+    if (ctx.airspace.cre_speed == CreSpeed::initial)
+      flight->aircraft.command_speed_schedule();
+    else if (c.speed.is_mach())
+      flight->aircraft.command_speed_mach(c.speed.value);
     flight->transponder.set_flight_id(c.callsign);
     // A Mode S address per flight: deterministic from the seed and the entity number (tgf has
     // no registry of real 24-bit addresses; [PROPOSED] one visible rule).
@@ -105,6 +114,7 @@ Reply position(const QueryPosition& c, SimulationContext& ctx) {
   }
   if (g.intercept_warning) text += " (vector will not intercept)";
   if (f->guidance.on_localizer()) text += " on localizer " + f->guidance.localizer()->key;
+  text += vertical_status_text(*f);
   nlohmann::json j = {{"callsign", f->callsign},
                       {"type", ac.model().type().code},
                       {"lat_deg", rad_to_deg(x.position.lat_rad)},
@@ -127,6 +137,7 @@ Reply position(const QueryPosition& c, SimulationContext& ctx) {
                       {"to_go_nm", m_to_nm(g.to_go_m)},
                       {"intercept_warning", g.intercept_warning},
                       {"on_localizer", f->guidance.on_localizer()}};
+  j.update(vertical_status_json(*f));
   return Reply::success(text, std::move(j));
 }
 

@@ -97,13 +97,31 @@ TEST(CommandParser, Waypoints) {
   EXPECT_NEAR(d.lon_rad, (4 + 51 / 60.0) * kDeg, kTol);
   const auto a = parse_as<AddWaypoint>("ADDWPT KLM123 SPY");
   EXPECT_EQ(a.waypoint, "SPY");
-  EXPECT_FALSE(a.alt_m || a.speed);
+  EXPECT_FALSE(a.alt || a.speed);
   const auto b = parse_as<AddWaypoint>("ADDWPT KLM123 SPY FL100 250");
-  ASSERT_TRUE(b.alt_m && b.speed);
-  EXPECT_NEAR(*b.alt_m, 3048.0, kTol);
+  ASSERT_TRUE(b.alt && b.speed);
+  EXPECT_EQ(b.alt->kind, AltitudeRestrictionArg::Kind::at);
+  EXPECT_NEAR(b.alt->lo_m, 3048.0, kTol);
+  const auto b2 = parse_as<AddWaypoint>("ADDWPT KLM123 SPY fl100/fl140 m.78");
+  ASSERT_TRUE(b2.alt && b2.speed);
+  EXPECT_EQ(b2.alt->kind, AltitudeRestrictionArg::Kind::window);
+  EXPECT_NEAR(b2.alt->hi_m, 14000 * kFt, kTol);
+  EXPECT_EQ(*b2.speed, SpeedTarget::mach(0.78));
+  EXPECT_EQ(parse_as<AddWaypoint>("ADDWPT KLM123 SPY 5000-").alt->kind,
+            AltitudeRestrictionArg::Kind::at_or_below);
+  EXPECT_EQ(parse_as<AddWaypoint>("ADDWPT KLM123 SPY A5000").alt->kind,
+            AltitudeRestrictionArg::Kind::at_or_above);
+  const auto x = parse_as<CrossFix>("CROSS KLM123 SPY B12000 250");
+  EXPECT_EQ(x.fix, "SPY");
+  EXPECT_NEAR(x.alt.hi_m, 12000 * kFt, kTol);
+  EXPECT_EQ(parse_as<SetSpeed>("SPD KLM123 280/M.78").speed,
+            SpeedTarget::cas_mach(280 * kKt, 0.78));
+  EXPECT_EQ(parse_as<SetSpeed>("SPD KLM123 sched").speed, SpeedTarget::schedule());
+  EXPECT_EQ(parse_as<AssignRoute>("ROUTE KLM123 jfk090020/A5000/210 SPY").waypoints.front(),
+            "JFK090020/A5000/210");
   EXPECT_NEAR(b.speed->value, 250 * kKt, kTol);
   const auto c = parse_as<AddWaypoint>("ADDWPT KLM123,SPY,,250");  // BlueSky: empty = omitted
-  EXPECT_FALSE(c.alt_m.has_value());
+  EXPECT_FALSE(c.alt.has_value());
   ASSERT_TRUE(c.speed.has_value());
   const auto r = parse_as<AssignRoute>("ROUTE KLM123 SPY EEL toppa");
   EXPECT_EQ(r.waypoints, (std::vector<std::string>{"SPY", "EEL", "TOPPA"}));

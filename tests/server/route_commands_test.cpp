@@ -1,5 +1,5 @@
 // The route verbs on the parts alone: waypoints defined by DEFWPT, refusals that change
-// nothing (a Mach waypoint constraint, unknown waypoints, no route to capture).
+// nothing (a Mach constraint beyond M_MO, unknown waypoints, no route to capture).
 #include "server/commands/route_commands.h"
 
 #include <gtest/gtest.h>
@@ -24,11 +24,14 @@ TEST_F(RouteCommands, ARunwayNameIsNotAUserWaypoint) {
   EXPECT_EQ(p.run("DEFWPT EHAM/18R 52.3 4.7").code, ErrorCode::rejected);
 }
 
-TEST_F(RouteCommands, AMachConstraintIsRefusedAndTheRouteKept) {
-  EXPECT_EQ(p.run("ADDWPT KLM123 SPY FL100 M0.7").code, ErrorCode::rejected);
+TEST_F(RouteCommands, AMachConstraintIsKeptAndOneOutsideTheEnvelopeRefused) {
+  EXPECT_EQ(p.run("ADDWPT KLM123 SPY FL100 M0.99").code, ErrorCode::rejected);
   EXPECT_EQ(route().route().size(), 0u);
-  ASSERT_TRUE(p.run("ADDWPT KLM123 SPY FL100 250").ok);
-  EXPECT_EQ(route().route().size(), 1u);
+  ASSERT_TRUE(p.run("ADDWPT KLM123 SPY FL300 M0.7").ok);
+  ASSERT_EQ(route().route().size(), 1u);
+  EXPECT_EQ(route().route()[0].fix.constraints.mach_max, 0.7);
+  ASSERT_TRUE(p.run("ADDWPT KLM123 EEL FL100 250").ok);
+  EXPECT_EQ(route().route().size(), 2u);
 }
 
 TEST_F(RouteCommands, UnknownWaypointsAndMissingRoutesAreRefused) {

@@ -65,6 +65,9 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
   const double kAlt_ft[] = {10000, 14000, 33000, 12000, 3000, 18000};
   const double kCas_kt[] = {250, 280, 280, 200, 100, 270};
   constexpr int kAircraft = 150;
+  // Routes with crossing restrictions: the vertical guidance plans them every tick (issue 11).
+  expect_ok(sim.apply(DefineWaypoint{"VA1", deg_to_rad(40.5), deg_to_rad(-73.0)}), "DEFWPT");
+  expect_ok(sim.apply(DefineWaypoint{"VA2", deg_to_rad(41.0), deg_to_rad(-72.5)}), "DEFWPT");
   const long creating0 = g_allocations.load();
   for (int i = 0; i < kAircraft; ++i) {
     const int k = i % 6;
@@ -89,6 +92,9 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
       expect_ok(sim.apply(SetSpeed{cre.callsign, SpeedTarget::cas_mps(kt_to_mps(kCas_kt[k] - 10))}),
                 "SPD");
     if (i % 5 == 0) expect_ok(sim.apply(Ident{cre.callsign}), "IDENT");
+    if (i % 7 == 3)
+      expect_ok(sim.apply(AssignRoute{cre.callsign, {"VA1/A3000", "VA2/FL100/FL120"}}),
+                "ROUTE");
     expect_ok(sim.apply(SetSquawk{cre.callsign, static_cast<std::uint16_t>(01000 + i)}), "SQ");
   }
   expect_ok(sim.apply(SetWind{0, 0, std::nullopt, deg_to_rad(270), kt_to_mps(30)}), "WIND");

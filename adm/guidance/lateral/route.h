@@ -95,6 +95,8 @@ class Route {
   const std::vector<Leg>& legs() const { return legs_; }
   /// Index of the first leg ending at waypoint id, or nullopt.
   std::optional<std::size_t> find(const std::string& id) const;
+  /// Replaces the crossing restriction of leg i's terminator (CROSS); i < size().
+  void set_constraints(std::size_t i, const Constraints& c) { legs_[i].fix.constraints = c; }
 
  private:
   std::vector<Leg> legs_;

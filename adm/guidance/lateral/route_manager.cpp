@@ -78,6 +78,12 @@ bool RouteManager::append_waypoint(const Waypoint& w) {
   return added;
 }
 
+bool RouteManager::set_constraints(int leg, const Constraints& c) {
+  if (leg < 0 || static_cast<std::size_t>(leg) >= route_.size()) return false;
+  route_.set_constraints(static_cast<std::size_t>(leg), c);
+  return true;
+}
+
 bool RouteManager::add_waypoint(const Waypoint& w) {
   const bool first = route_.empty();
   const bool added = append_waypoint(w);

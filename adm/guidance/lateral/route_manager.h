@@ -102,6 +102,9 @@ class RouteManager {
   /// (seed 12.6: the vectored capture "cannot change the heading").
   bool add_waypoint(const Waypoint& w);
   void clear_route();
+  /// CROSS: replaces the restriction at the terminator of leg `leg` (no other change); false
+  /// when there is no such leg.
+  bool set_constraints(int leg, const Constraints& c);
   /// Heading hold on an ATC vector (HDG). Also the mode after clear_route and at the end of the
   /// route, on the present heading, but those are not vectors (see vectored()).
   void hold_heading(double psi_rad, control::TurnDirection dir = control::TurnDirection::shortest);

@@ -147,7 +147,9 @@ void check_accepted(const Command& c) {
   auto heading = [&](double h) { EXPECT_TRUE(h >= 0.0 && h < 2 * kPi) << h; };
   auto altitude = [&](double a) { EXPECT_TRUE(std::isfinite(a) && a > -700 && a < 20000) << a; };
   auto speed = [&](const SpeedTarget& s) {
+    if (s.kind == SpeedTarget::Kind::schedule) return;  // SPD SCHED: no value
     EXPECT_TRUE(std::isfinite(s.value) && s.value > 0.0);
+    EXPECT_TRUE(s.kind != SpeedTarget::Kind::cas_mach || (s.pair_mach > 0.0 && s.pair_mach <= 1.0));
     EXPECT_TRUE(!s.is_mach() || s.value <= 1.0) << s.value;
   };
   if (const auto* x = std::get_if<CreateAircraft>(&c)) {
