@@ -40,12 +40,9 @@ std::string speed(const SpeedTarget& s) {
   }
   return number(units::mps_to_kt(s.value), 6);
 }
-// Whole feet or flight levels, as the restriction grammar reads them.
+// Whole feet, as the restriction grammar reads them (FL50 is written 5000, as ALT writes it).
 std::string restriction(const AltitudeRestrictionArg& a) {
-  const auto one = [&](double m) {
-    return a.flight_level ? fmt::format("FL{:.0f}", units::m_to_ft(m) / 100.0)
-                          : fmt::format("{:.0f}", units::m_to_ft(m));
-  };
+  const auto one = [](double m) { return fmt::format("{:.0f}", units::m_to_ft(m)); };
   switch (a.kind) {
     case AltitudeRestrictionArg::Kind::at_or_above:
       return "A" + one(a.lo_m);

@@ -52,9 +52,10 @@ guidance::Constraints restriction_of(const std::optional<AltitudeRestrictionArg>
     const auto& t = f.aircraft.model().type();
     const double ceiling =
         perf::max_altitude_m(t, f.aircraft.state().mass_kg, ctx.airspace.env.dT_K);
-    if (std::max(alt->lo_m, alt->hi_m) > ceiling)
-      throw Error(fix + ": " + fmt_alt(std::max(alt->lo_m, alt->hi_m)) + " is above the " +
-                  t.code + " ceiling of " + fmt_alt(ceiling));
+    // Unflyable only when the lowest altitude it allows is above the ceiling.
+    if (alt->kind != K::at_or_below && alt->lo_m > ceiling)
+      throw Error(fix + ": " + fmt_alt(alt->lo_m) + " is above the " + t.code + " ceiling of " +
+                  fmt_alt(ceiling));
   }
   if (spd) {
     if (spd->kind == SpeedTarget::Kind::mach)

@@ -93,7 +93,7 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
                 "SPD");
     if (i % 5 == 0) expect_ok(sim.apply(Ident{cre.callsign}), "IDENT");
     if (i % 7 == 3)
-      expect_ok(sim.apply(AssignRoute{cre.callsign, {"VA1/A3000", "VA2/FL100/FL120"}}),
+      expect_ok(sim.apply(AssignRoute{cre.callsign, {"VA1/A3000", "VA2/FL100/FL340"}}),
                 "ROUTE");
     expect_ok(sim.apply(SetSquawk{cre.callsign, static_cast<std::uint16_t>(01000 + i)}), "SQ");
   }
