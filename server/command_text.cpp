@@ -36,6 +36,39 @@ double same(double x) {
   return x;
 }
 
+std::string speed(const SpeedTarget& s) {
+  switch (s.kind) {
+    case SpeedTarget::Kind::mach:
+      return fmt::format("M{}", number(s.value, 10));
+    case SpeedTarget::Kind::cas_mach:
+      return fmt::format("{}/M{}", number(units::mps_to_kt(s.value), 6), number(s.pair_mach, 10));
+    case SpeedTarget::Kind::schedule:
+      return "SCHED";
+    case SpeedTarget::Kind::cas:
+      break;
+  }
+  return number(units::mps_to_kt(s.value), 6);
+}
+
+// Whole feet or flight levels, as the restriction grammar reads them.
+std::string restriction(const AltitudeRestrictionArg& a) {
+  const auto one = [&a](double m) {
+    return a.flight_level ? fmt::format("FL{:.0f}", units::m_to_ft(m) / 100.0)
+                          : fmt::format("{:.0f}", units::m_to_ft(m));
+  };
+  switch (a.kind) {
+    case AltitudeRestrictionArg::Kind::at_or_above:
+      return "A" + one(a.lo_m);
+    case AltitudeRestrictionArg::Kind::at_or_below:
+      return "B" + one(a.hi_m);
+    case AltitudeRestrictionArg::Kind::window:
+      return one(a.lo_m) + "/" + one(a.hi_m);
+    case AltitudeRestrictionArg::Kind::at:
+      break;
+  }
+  return one(a.lo_m);
+}
+
 }  // namespace
 
 std::string format_argument(ArgType type, const ArgValue& value) {
@@ -44,7 +77,8 @@ std::string format_argument(ArgType type, const ArgValue& value) {
     case ArgType::aircraft_type:
     case ArgType::waypoint:
     case ArgType::verb:
-    case ArgType::token: {
+    case ArgType::token:
+    case ArgType::route_token: {
       const std::string* s = as<std::string>(value);
       return s ? *s : std::string{};
     }
@@ -64,11 +98,14 @@ std::string format_argument(ArgType type, const ArgValue& value) {
       return real(value, units::mps_to_kt, 6);
     case ArgType::rate:
       return real(value, same, 6);
-    case ArgType::speed: {
+    case ArgType::speed:
+    case ArgType::speed_command: {
       const SpeedTarget* s = as<SpeedTarget>(value);
-      if (!s) return {};
-      return s->is_mach() ? fmt::format("M{}", number(s->value, 10))
-                          : number(units::mps_to_kt(s->value), 6);
+      return s ? speed(*s) : std::string{};
+    }
+    case ArgType::alt_restriction: {
+      const AltitudeRestrictionArg* a = as<AltitudeRestrictionArg>(value);
+      return a ? restriction(*a) : std::string{};
     }
     case ArgType::turn: {
       const TurnDirection* t = as<TurnDirection>(value);

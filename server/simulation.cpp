@@ -10,6 +10,7 @@
 #include "server/command_parser.h"
 #include "server/command_spec.h"
 #include "server/command_text.h"
+#include "server/commands/vertical_report.h"
 #include "server/server_settings.h"
 #include "server/state_digest.h"
 #include "dis/timestamp.h"
@@ -93,6 +94,8 @@ void Simulation::load(const Scenario& scenario) {
   airspace_.env.dT_K = scenario.isa_dev_K;
   airspace_.nav = scenario.nav;
   airspace_.nav_overrides = scenario.nav_overrides;
+  airspace_.speed_limit_250kt = scenario.speed_limit_250kt;
+  airspace_.cre_speed = scenario.cre_speed;
   airspace_.wind_layers = scenario.winds;
   airspace_.wind = airspace_.wind_layers.empty() ? dynamics::WindField{}
                                                  : dynamics::WindField(airspace_.wind_layers);
@@ -212,10 +215,12 @@ void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned wo
     Flight& f = traffic_[i];
     if (stepping) {
       f.guidance.update(f.aircraft, env);
+      f.vertical.update(f.aircraft, f.guidance.manager(), f.guidance.last_input(), env.dT_K);
       if (f.aircraft.step(env) != dynamics::StepStatus::ok) {
         ++f.non_finite_steps;
         ++tallies_[worker].non_finite;
       }
+      if (f.vertical.new_miss()) ++tallies_[worker].new_misses;
     }
     dis_.encode(worker, f, env, tick_frame_, tick_dis_time_s_, tick_past_hour_s_);
   }
@@ -260,6 +265,7 @@ void Simulation::tick() {
   pool_.parallel_for(traffic_.size(), kChunk, [this](std::size_t b, std::size_t e, unsigned w) {
     step_and_encode(b, e, w);
   });
+  report_new_misses();
   const TrafficDelta sent = dis_.send();
   run_.stats.record_traffic(sent.pdus, sent.bytes, sent.send_errors);
   if (!run_.stopped()) {
@@ -296,6 +302,18 @@ void Simulation::remove_landed() {
     traffic_.remove(callsign);
   }
   ++ticks_;
+}
+
+void Simulation::report_new_misses() {
+  std::uint64_t n = 0;
+  for (auto& t : tallies_) n += std::exchange(t.new_misses, 0);
+  if (n == 0) return;  // the scan runs only on a tick that predicted a new miss
+  for (auto& f : traffic_.flights()) {
+    if (!f->vertical.new_miss()) continue;
+    spdlog::warn("t={:.1f}s {}: {}", run_.sim_time_s, f->callsign,
+                 commands::restriction_miss_text(*f));
+    f->vertical.clear_new_miss();
+  }
 }
 
 StatsSnapshot Simulation::status_snapshot() const {
