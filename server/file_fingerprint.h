@@ -5,8 +5,9 @@
 ///
 /// "fnv1a64:<16 hex digits>:<files>": FNV-1a 64 over every regular file under the path (the
 /// path itself when it is a file, then by content only), in sorted order of relative path, each
-/// as its relative path, a NUL, its size and its bytes. "none" for an empty path. Throws tgf::Error naming the path
-/// when it does not exist or cannot be read. Tested in tests/server/journal_test.cpp.
+/// as its relative path, a NUL, its size and its bytes. "none" for an empty path. Throws
+/// tgf::Error naming the path when it does not exist or cannot be read. Tested in
+/// tests/server/journal_test.cpp.
 
 #include <filesystem>
 #include <string>

@@ -121,7 +121,8 @@ class Parser {
     if (!valid_key(role)) fail(fmt::format("input role '{}' is not a name", role));
     if (fp != "none" && fp.rfind("fnv1a64:", 0) != 0)
       fail(fmt::format("input '{}': fingerprint '{}' is not 'none' or 'fnv1a64:...'", role, fp));
-    journal_.header.inputs.push_back({std::string(role), std::string(fp), std::string(rest), line_});
+    journal_.header.inputs.push_back(
+        {std::string(role), std::string(fp), std::string(rest), line_});
   }
   void clock(std::string_view rest) {
     header_only("clock");
@@ -150,9 +151,10 @@ class Parser {
       fail(fmt::format("command '{}': {} {}", rest, to_string(e->code), e->message));
     r.command = std::get<Command>(std::move(parsed));
     if (spec_of(r.command).scope != Scope::simulation)
-      fail(fmt::format("'{}' is a session command; a journal holds only what the simulation "
-                       "applied",
-                       spec_of(r.command).verb));
+      fail(
+          fmt::format("'{}' is a session command; a journal holds only what the simulation "
+                      "applied",
+                      spec_of(r.command).verb));
     journal_.records.push_back(std::move(r));
   }
   void dis(std::string_view rest) {

@@ -14,10 +14,9 @@ namespace {
 
 // Keys of the run-local settings (see journal_config.h); one ending in '.' or '_' is a prefix.
 constexpr std::array<std::string_view, 14> kRunLocal{
-    "threads",          "fast-time",        "duration",         "max_lag_s",
-    "dis.destination",  "dis.broadcast",    "dis.multicast_",   "dis.listen_",
-    "control.",         "control",          "logging.",         "trace.",
-    "journal",          "replay-journal"};
+    "threads",       "fast-time",      "duration",    "max_lag_s",     "dis.destination",
+    "dis.broadcast", "dis.multicast_", "dis.listen_", "control.",      "control",
+    "logging.",      "trace.",         "journal",     "replay-journal"};
 
 std::string absolute_path(const std::string& p) {
   if (p.empty()) return p;
@@ -73,8 +72,8 @@ std::vector<std::string> adopt_journal_settings(const JournalHeader& journal, Se
     for (const Setting& s : server_settings())
       if (journal_key(s) == js.key) found = &s;
     if (!found || journal_run_local(*found)) {
-      problems.push_back(fmt::format("line {}: setting '{}' is not one this tgf-server records",
-                                     js.line, js.key));
+      problems.push_back(
+          fmt::format("line {}: setting '{}' is not one this tgf-server records", js.line, js.key));
       continue;
     }
     if (js.value.empty()) continue;  // unset (a default of the data): compared, not set
@@ -96,8 +95,8 @@ std::vector<std::string> journal_differences(const Journal& journal, const Journ
     const auto it = std::find_if(jh.settings.begin(), jh.settings.end(),
                                  [&](const JournalSetting& s) { return s.key == mine.key; });
     if (it == jh.settings.end()) {
-      out.push_back(fmt::format("setting {}: not in the journal (this run: '{}')", mine.key,
-                                mine.value));
+      out.push_back(
+          fmt::format("setting {}: not in the journal (this run: '{}')", mine.key, mine.value));
       continue;
     }
     const Setting* s = find_setting_yaml(mine.key);

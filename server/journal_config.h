@@ -30,8 +30,7 @@ JournalHeader journal_header(const ServerConfig& config);
 
 /// Applies a journal's recorded settings to `config` (the replay runs with the journal's
 /// configuration). Returns what cannot be taken: a setting this server does not know.
-std::vector<std::string> adopt_journal_settings(const JournalHeader& journal,
-                                                ServerConfig& config);
+std::vector<std::string> adopt_journal_settings(const JournalHeader& journal, ServerConfig& config);
 
 /// What differs between a journal's header and the replay's: a recorded setting with another
 /// value (the command line overrode it; paths are compared by content instead), a setting not

@@ -25,6 +25,8 @@ std::uint64_t state_digest(const std::vector<std::unique_ptr<Flight>>& flights) 
   return h;
 }
 
-std::string digest_hex(std::uint64_t digest) { return fmt::format("{:016x}", digest); }
+std::string digest_hex(std::uint64_t digest) {
+  return fmt::format("{:016x}", digest);
+}
 
 }  // namespace tgf::server

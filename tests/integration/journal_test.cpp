@@ -1,10 +1,11 @@
 // tgf-server --journal / --replay-journal end to end (issue 14 item 3): a paced run of the
 // default scenario takes pilot commands on the control socket at random instants (PAUSE/OP and
-// RATE among them) and a DIS Stop/Freeze and Start/Resume from an exercise manager; its journal, replayed as fast as possible at 1 and at 2 worker threads,
-// ends with the same state_digest on the last log line, and the DIS PDUs both runs recorded
-// (--record) are byte-identical apart from their timestamps. A journal edited by hand with a
-// bad line is refused with FILE:LINE, and a replay that would load other data or settings says
-// what differs. 127.0.0.1 only; the paced part lasts a few seconds.
+// RATE among them) and a DIS Stop/Freeze and Start/Resume from an exercise manager; its
+// journal, replayed as fast as possible at 1 and at 2 worker threads and once paced, ends with
+// the same state_digest on the last log line, and the DIS PDUs the runs recorded (--record) are
+// byte-identical apart from their timestamps. A journal edited by hand with a bad line is
+// refused with FILE:LINE, and a replay that would load other data or settings says what
+// differs. 127.0.0.1 only; the paced runs last a few seconds each.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -27,9 +28,9 @@ namespace fs = std::filesystem;
 const std::string kSrc = TGF_SOURCE_DIR;
 
 std::vector<std::string> data_args(const DisReceiver& dis) {
-  return {"--fleet",      kSrc + "/config/aircraft",
-          "--navdata",    kSrc + "/config/navdata",
-          "--dis-dest",   dis.endpoint(),
+  return {"--fleet",          kSrc + "/config/aircraft",
+          "--navdata",        kSrc + "/config/navdata",
+          "--dis-dest",       dis.endpoint(),
           "--stats-interval", "0"};
 }
 
@@ -57,8 +58,8 @@ std::vector<std::vector<std::byte>> pdus_without_timestamps(const fs::path& pcap
         ADD_FAILURE() << pcap << " record " << r.index << ": a PDU header cut short";
         break;
       }
-      const std::size_t length = (std::to_integer<std::size_t>(p[at + 8]) << 8) |
-                                 std::to_integer<std::size_t>(p[at + 9]);
+      const std::size_t length =
+          (std::to_integer<std::size_t>(p[at + 8]) << 8) | std::to_integer<std::size_t>(p[at + 9]);
       if (length < 12 || length > p.size() - at) {
         ADD_FAILURE() << pcap << " record " << r.index << ": PDU length " << length;
         break;
@@ -138,10 +139,10 @@ void record(JournaledRun& r) {
   r.pcap = r.dir.path() / "run.pcap";
   {
     auto args = data_args(r.dis);
-    args.insert(args.end(), {"--scenario", kSrc + "/config/scenarios/default.yaml", "--control",
-                             "127.0.0.1:0", "--threads", "2", "--duration", "7", "--dis-listen",
-                             std::to_string(r.listen_port), "--journal",
-                             r.journal.string(), "--record", r.pcap.string()});
+    args.insert(args.end(),
+                {"--scenario", kSrc + "/config/scenarios/default.yaml", "--control", "127.0.0.1:0",
+                 "--threads", "2", "--duration", "7", "--dis-listen", std::to_string(r.listen_port),
+                 "--journal", r.journal.string(), "--record", r.pcap.string()});
     ServerProcess server(args, r.dir.path() / "run.log");
     const auto port = server.control_port();
     if (!port) {
@@ -152,11 +153,20 @@ void record(JournaledRun& r) {
     // Random instants: reproducible from the test's seed (--gtest_random_seed).
     std::mt19937 rng(static_cast<unsigned>(::testing::UnitTest::GetInstance()->random_seed()));
     std::uniform_int_distribution<int> pause_ms(30, 300);
-    r.commands = {"HDG DAL401 180",       "ALT AAL212 FL200",   "RATE 2",
-                   "SPD BAW117 M0.80",     "CRE TST1 A320 40.8 -73.5 90 FL120 250",
-                   "PAUSE",                "SQUAWK EDV515 7000", "OP",
-                   "RATE 1",               "VS JBU618 1500",     "IDENT EDV515",
-                   "DIRECT DAL401 JFK090020",    "DEL N172SP",         "HDG TST1 45 L"};
+    r.commands = {"HDG DAL401 180",
+                  "ALT AAL212 FL200",
+                  "RATE 2",
+                  "SPD BAW117 M0.80",
+                  "CRE TST1 A320 40.8 -73.5 90 FL120 250",
+                  "PAUSE",
+                  "SQUAWK EDV515 7000",
+                  "OP",
+                  "RATE 1",
+                  "VS JBU618 1500",
+                  "IDENT EDV515",
+                  "DIRECT DAL401 JFK090020",
+                  "DEL N172SP",
+                  "HDG TST1 45 L"};
     UdpSocket manager;
     for (const auto& c : r.commands) {
       std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(rng)));
@@ -201,7 +211,8 @@ TEST(Journal, APacedRunRecordsItsCommandsWithTheirTicksAndItsClock) {
   EXPECT_NE(j.find(" resume\n"), std::string::npos);
   // RATE and OP re-anchor the schedule: more than the first tick's time record.
   std::size_t times = 0;
-  for (auto at = j.find("\ntime "); at != std::string::npos; at = j.find("\ntime ", at + 1)) ++times;
+  for (auto at = j.find("\ntime "); at != std::string::npos; at = j.find("\ntime ", at + 1))
+    ++times;
   EXPECT_GE(times, 3u);
   EXPECT_NE(j.find("\nend "), std::string::npos);
   EXPECT_NE(j.find(" state_digest=" + run.digest + "\n"), std::string::npos);
@@ -214,8 +225,8 @@ TEST(Journal, ReplayedInFastTimeAtOneAndTwoThreadsItEndsInTheSameStateWithTheSam
     SCOPED_TRACE("threads " + threads);
     const fs::path pcap = run.dir.path() / ("replay" + threads + ".pcap");
     auto args = data_args(run.dis);
-    args.insert(args.end(), {"--replay-journal", run.journal.string(), "--fast-time",
-                             "--threads", threads, "--record", pcap.string()});
+    args.insert(args.end(), {"--replay-journal", run.journal.string(), "--fast-time", "--threads",
+                             threads, "--record", pcap.string()});
     const auto r = run_server(args, run.dir);
     ASSERT_TRUE(r.status && r.status->exited) << r.output;
     EXPECT_EQ(r.status->code, 0) << r.output;
@@ -224,6 +235,19 @@ TEST(Journal, ReplayedInFastTimeAtOneAndTwoThreadsItEndsInTheSameStateWithTheSam
         << r.output;
     expect_same_pdus(run.pcap, pcap);
   }
+}
+
+TEST(Journal, ReplayedPacedItEndsInTheSameStateWithTheSamePdus) {
+  const auto& run = journaled_run();
+  ASSERT_EQ(run.digest.size(), 16u) << run.log;
+  const fs::path pcap = run.dir.path() / "paced.pcap";
+  auto args = data_args(run.dis);
+  args.insert(args.end(), {"--replay-journal", run.journal.string(), "--record", pcap.string()});
+  const auto r = run_server(args, run.dir);
+  ASSERT_TRUE(r.status && r.status->exited) << r.output;
+  EXPECT_EQ(r.status->code, 0) << r.output;
+  EXPECT_EQ(last_line_digest(r.output), run.digest) << r.output;
+  expect_same_pdus(run.pcap, pcap);
 }
 
 TEST(Journal, AHandEditedJournalWithABadLineIsRefusedWithFileAndLine) {
@@ -245,8 +269,9 @@ TEST(Journal, AHandEditedJournalWithABadLineIsRefusedWithFileAndLine) {
   const auto r = run_server({"--replay-journal", edited.string(), "--fast-time"}, dir);
   ASSERT_TRUE(r.status && r.status->exited) << r.output;
   EXPECT_EQ(r.status->code, 2) << r.output;
-  EXPECT_NE(r.output.find(edited.string() + ":" + std::to_string(bad) + ": command 'HDG DAL401 north'"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find(edited.string() + ":" + std::to_string(bad) + ": command 'HDG DAL401 north'"),
+      std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("running:"), std::string::npos) << "refused before it starts";
 }
@@ -259,8 +284,8 @@ TEST(Journal, AReplayThatWouldLoadOtherDataOrSettingsSaysWhatDiffers) {
   ASSERT_NE(at, std::string::npos);
   scenario.replace(at, 16, "heading_deg: 226");
   const auto changed = dir.write("changed.yaml", scenario);
-  const auto r = run_server({"--replay-journal", run.journal.string(), "--fast-time", "--seed",
-                             "9", "--scenario", changed.string()},
+  const auto r = run_server({"--replay-journal", run.journal.string(), "--fast-time", "--seed", "9",
+                             "--scenario", changed.string()},
                             dir);
   ASSERT_TRUE(r.status && r.status->exited) << r.output;
   EXPECT_EQ(r.status->code, 2) << r.output;

@@ -28,9 +28,10 @@ namespace fs = std::filesystem;
 
 struct TempDir {
   TempDir() {
-    path = fs::temp_directory_path() /
-           ("tgf_journal_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    path =
+        fs::temp_directory_path() /
+        ("tgf_journal_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -103,8 +104,9 @@ TEST(JournalReplay, EveryJournaledExampleReplaysToTheSameStateBitForBit) {
 }
 
 TEST(JournalReplay, AReplayThatAnswersOtherwiseThanTheRunIsReportedAsDiverged) {
-  const std::string text = "tgf-journal 1\nclock fast\n"
-                           "cmd 0 api OK HDG NOSUCH 90\n";  // no such aircraft: UNKNOWN_CALLSIGN
+  const std::string text =
+      "tgf-journal 1\nclock fast\n"
+      "cmd 0 api OK HDG NOSUCH 90\n";  // no such aircraft: UNKNOWN_CALLSIGN
   auto replay = small_simulation();
   replay->set_replay(parse_journal(text, "j"));
   replay->tick();
@@ -114,13 +116,15 @@ TEST(JournalReplay, AReplayThatAnswersOtherwiseThanTheRunIsReportedAsDiverged) {
 TEST(JournalFormat, TheWrittenLinesReadBack) {
   JournalHeader h;
   h.settings = {{"dt_s", "0.1", 0}, {"bada_dir", "", 0}};
-  h.inputs = {{"scenario", "fnv1a64:0123456789abcdef:1", "/a b/c.yaml", 0}, {"bada", "none", "", 0}};
+  h.inputs = {{"scenario", "fnv1a64:0123456789abcdef:1", "/a b/c.yaml", 0},
+              {"bada", "none", "", 0}};
   h.clock = JournalClock::paced;
-  const std::string text = journal_header_text(h) +
-                           journal_command_line(0, "scenario", "OK", "CRE A1 A320 52 4 90 FL100 250") +
-                           journal_dis_line(3, true) + journal_time_line(3, -512, 100000000) +
-                           journal_command_line(4, "control", "UNKNOWN_CALLSIGN", "HDG X1 90") +
-                           journal_dis_line(9, false) + journal_end_line(12, 0xfedcba9876543210ull);
+  const std::string text =
+      journal_header_text(h) +
+      journal_command_line(0, "scenario", "OK", "CRE A1 A320 52 4 90 FL100 250") +
+      journal_dis_line(3, true) + journal_time_line(3, -512, 100000000) +
+      journal_command_line(4, "control", "UNKNOWN_CALLSIGN", "HDG X1 90") +
+      journal_dis_line(9, false) + journal_end_line(12, 0xfedcba9876543210ull);
   const Journal j = parse_journal(text, "t");
   ASSERT_EQ(j.header.settings.size(), 2u);
   EXPECT_EQ(j.header.settings[0].key, "dt_s");
@@ -164,8 +168,8 @@ TEST(JournalFormat, ABadLineIsRefusedWithFileAndLine) {
       {head + "time 0 5 100\n", "j:5:", "clock is fast"},
       {head + "dis 0 thaw\n", "j:5:", "not freeze or resume"},
       {head + "end 1 state_digest=12345\n", "j:5:", "16 hex digits"},
-      {head + "end 1 state_digest=0123456789abcdef\ncmd 1 api OK LIST\n", "j:6:",
-       "nothing may follow"},
+      {head + "end 1 state_digest=0123456789abcdef\ncmd 1 api OK LIST\n",
+       "j:6:", "nothing may follow"},
       {head + "cmd 0 api OK LIST\nsetting seed 1\n", "j:6:", "header lines come first"},
       {"tgf-journal 1\ncmd 0 api OK LIST\n", "j:2:", "before the 'clock' line"},
       {"tgf-journal 1\nclock slow\n", "j:2:", "not paced or fast"},
@@ -231,7 +235,8 @@ TEST(FileFingerprint, ContentDecidesNotPlaceOrOrder) {
   dir.write("b/x.yaml", "one");
   EXPECT_EQ(file_fingerprint(dir.path / "a"), file_fingerprint(dir.path / "b"));
   EXPECT_NE(file_fingerprint(dir.path / "a").find(":2"), std::string::npos);
-  EXPECT_EQ(file_fingerprint(dir.path / "a" / "x.yaml"), file_fingerprint(dir.path / "b" / "x.yaml"));
+  EXPECT_EQ(file_fingerprint(dir.path / "a" / "x.yaml"),
+            file_fingerprint(dir.path / "b" / "x.yaml"));
   dir.write("b/sub/y.yaml", "twO");
   EXPECT_NE(file_fingerprint(dir.path / "a"), file_fingerprint(dir.path / "b"));
   fs::rename(dir.path / "b" / "sub" / "y.yaml", dir.path / "b" / "sub" / "z.yaml");
