@@ -35,13 +35,16 @@ Pacer::Config pacer_config(const SimulationConfig& c) {
           .max_lag_s = c.max_lag_s};
 }
 
-// The ranges are the settings table's (server_settings.cpp), so this API and the command line
-// cannot disagree.
+// The pacing settings must be in the settings table's ranges (server_settings.cpp), so this API
+// and the command line cannot disagree on them. (Others, e.g. the heartbeat, may go below what a
+// user may set: the tests use that to run fast.)
 const SimulationConfig& validated(const SimulationConfig& c) {
   ServerConfig probe;
   probe.sim = c;
   for (const Setting& s : server_settings()) {
-    if (s.type != SettingType::number && s.type != SettingType::integer) continue;
+    if (s.name != "dt" && s.name != "speed" && s.name != "duration" &&
+        s.name != "trace-interval" && s.name != "max-lag")
+      continue;
     const std::string text = s.get(probe);
     if (text.empty()) continue;  // an optional setting that is off
     SettingValue value;
@@ -277,7 +280,8 @@ void Simulation::tick() {
     trace_->flush();
     next_trace_s_ += config_.trace_interval_s;
     if (next_trace_s_ <= run_.sim_time_s) next_trace_s_ = run_.sim_time_s + config_.trace_interval_s;
-  }  remove_landed();
+  }
+  remove_landed();
 }
 
 void Simulation::remove_landed() {
