@@ -13,6 +13,8 @@ max_lag_s: 1
 fleet_dir: aircraft                # Open-fleet aircraft directory; --fleet
 # Nav data directory: fixes, VOR/DMEs, airports (config/navdata/README.md); --navdata
 navdata_dir: navdata
+# Waypoints DEFWPT (and a scenario's waypoints) may define; past it DEFWPT is refused; [0, 1000000]; --max-user-waypoints
+max_user_waypoints: 10000
 # A licensed BADA 3 directory (OPF/APF/GPF/SYNONYM.NEW); its types win; --bada
 # bada_dir: /path/to/BADA_3
 # Scenario: YAML (.yaml/.yml) or BlueSky script (.scn); --scenario

@@ -1,5 +1,6 @@
-# The core both adm and dis build on: SI units and conversions, the one error type, WGS-84 earth.
-add_library(tgf_core STATIC earth.cpp)
+# The core both adm and dis build on: SI units and conversions, the one error type, WGS-84 earth,
+# the size-limited input file reader every loader uses.
+add_library(tgf_core STATIC earth.cpp input_file.cpp)
 add_library(tgf::core ALIAS tgf_core)
 tgf_export_folder(tgf_core PUBLIC core)
 target_link_libraries(tgf_core PUBLIC Eigen3::Eigen)

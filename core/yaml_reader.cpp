@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/excerpt.h"
 
 namespace tgf::yaml {
 namespace {
@@ -113,7 +114,8 @@ Field::Field(std::string_view source, YAML::Node node, std::string path, YAML::M
     : source_(source), node_(std::move(node)), path_(std::move(path)), mark_(mark) {}
 
 void Field::fail(std::string_view message, std::string_view allowed) const {
-  std::string out = where(source_, mark_) + ": " + (path_.empty() ? "<top>" : path_) + ": " +
+  std::string out = where(source_, mark_) + ": " +
+                    (path_.empty() ? "<top>" : excerpt(path_, 2 * kExcerptChars)) + ": " +
                     std::string(message);
   if (!allowed.empty()) out += " (allowed: " + std::string(allowed) + ")";
   throw Error(out);
@@ -185,38 +187,43 @@ std::string Field::nonempty_text() const {
 double Field::number(double lo, double hi, std::string_view unit) const {
   const std::string t = text();
   const auto v = parse_number(t);
-  if (!v) fail("'" + t + "' is not a number");
-  if (*v < lo || *v > hi) fail(t + " is outside " + range_text(lo, hi, unit));
+  if (!v) fail("'" + excerpt(t) + "' is not a number");
+  if (*v < lo || *v > hi) fail(excerpt(t) + " is outside " + range_text(lo, hi, unit));
   return *v;
 }
 
 std::int64_t Field::integer(std::int64_t lo, std::int64_t hi) const {
   const std::string t = text();
   const auto v = parse_integer(t);
-  if (!v) fail("'" + t + "' is not an integer");
+  if (!v) fail("'" + excerpt(t) + "' is not an integer");
   if (*v < lo || *v > hi)
-    fail(t + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(excerpt(t) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return *v;
 }
 
 bool Field::boolean() const {
   const std::string t = text();
   const auto v = parse_bool(t);
-  if (!v) fail("'" + t + "' is not a boolean", kBoolAllowed);
+  if (!v) fail("'" + excerpt(t) + "' is not a boolean", kBoolAllowed);
   return *v;
 }
 
 std::size_t Field::choice(std::span<const std::string_view> names) const {
   const std::string t = text();
   const auto it = std::find(names.begin(), names.end(), t);
-  if (it == names.end()) fail("'" + t + "' is not allowed", join_names(names));
+  if (it == names.end()) fail("'" + excerpt(t) + "' is not allowed", join_names(names));
   return static_cast<std::size_t>(it - names.begin());
 }
 
 Field parse(std::string_view text, std::string_view source) {
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    // LoadAll, not Load: Load silently drops every document after the first.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
+    if (docs.size() > 1)
+      throw Error(where(source, mark_of(docs[1], YAML::Mark())) +
+                  ": a second YAML document ('---'): a file holds one document");
+    if (!docs.empty()) root = docs.front();
   } catch (const YAML::Exception& e) {
     throw Error(where(source, e.mark) + ": YAML syntax error: " + e.msg);
   }

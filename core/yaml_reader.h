@@ -4,8 +4,10 @@
 /// "aircraft[2].callsign"); every accessor checks presence, kind and range and throws tgf::Error
 ///     file:line:column: key: message (allowed: ...)
 /// where "(allowed: ...)" lists the accepted keys or names when there is such a list.
-///  - Duplicate keys in any mapping are refused when the document is parsed (yaml-cpp itself
-///    silently keeps the first).
+///  - Duplicate keys in any mapping, and a second document after '---', are refused when the
+///    document is parsed (yaml-cpp itself silently keeps the first of each).
+///  - Values and keys are quoted in messages through excerpt() (core/excerpt.h): escaped and
+///    cut, never raw binary or a whole 1 MB field.
 ///  - Booleans: true/false, yes/no, on/off, any case.
 ///  - Numbers: decimal, optionally signed, finite; ranges are inclusive and named in the message.
 ///  - Integers: decimal, no fraction.

@@ -10,7 +10,7 @@ namespace tgf::dis {
 
 namespace {
 
-constexpr std::size_t kStdioBufferBytes = 1u << 20;
+constexpr std::size_t kFileBufferBytes = 1u << 20;
 constexpr std::uint8_t kIpProtoUdp = 17;
 constexpr std::uint8_t kIpTtl = 64;
 
@@ -54,12 +54,8 @@ std::uint16_t udp_checksum(std::uint32_t src, std::uint32_t dst,
   return c == 0 ? 0xFFFFu : c;
 }
 
-PcapWriter::PcapWriter(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_)
-    throw Error("pcap: cannot create '" + path + "': " + std::string(std::strerror(errno)));
-  stdio_buffer_ = std::make_unique<char[]>(kStdioBufferBytes);
-  std::setvbuf(file_, stdio_buffer_.get(), _IOFBF, kStdioBufferBytes);
+PcapWriter::PcapWriter(const std::string& path)
+    : path_(path), file_(std::make_unique<OutputFile>(path, "pcap", kFileBufferBytes)) {
   std::array<std::byte, 24> g{};
   store_le32(g.data(), kPcapMagicMicro);
   store_le16(g.data() + 4, 2);
@@ -67,11 +63,8 @@ PcapWriter::PcapWriter(const std::string& path) : path_(path) {
   // thiszone and sigfigs stay 0 (stamps are UTC).
   store_le32(g.data() + 16, kPcapSnaplen);
   store_le32(g.data() + 20, kLinktypeEthernet);
-  if (std::fwrite(g.data(), 1, g.size(), file_) != g.size() || std::fflush(file_) != 0) {
-    std::fclose(file_);
-    file_ = nullptr;
-    throw Error("pcap: cannot write '" + path + "': " + std::string(std::strerror(errno)));
-  }
+  if (!file_->append(g) || !file_->flush())
+    throw Error("pcap " + path + ": cannot write: " + std::string(std::strerror(file_->last_error())));
   // The Ethernet header never changes: placeholder MACs, EtherType IPv4.
   std::byte* eth = head_.data() + 16;
   const std::uint8_t dst_mac[6] = {0x02, 0, 0, 0, 0, 0x02}, src_mac[6] = {0x02, 0, 0, 0, 0, 0x01};
@@ -82,13 +75,10 @@ PcapWriter::PcapWriter(const std::string& path) : path_(path) {
   be::store_u16(eth + 12, 0x0800);
 }
 
-PcapWriter::~PcapWriter() {
-  if (file_) std::fclose(file_);
-}
+PcapWriter::~PcapWriter() = default;
 
 bool PcapWriter::write(std::span<const std::byte> payload, UdpV4Endpoint src, UdpV4Endpoint dst,
                        std::chrono::system_clock::time_point t) {
-  if (!file_) return false;
   const std::size_t kept = payload.size() < kMaxUdpPayload ? payload.size() : kMaxUdpPayload;
   const auto data = payload.first(kept);
   const std::size_t frame = kEthernetHeaderBytes + kIpv4HeaderBytes + kUdpHeaderBytes;
@@ -121,21 +111,10 @@ bool PcapWriter::write(std::span<const std::byte> payload, UdpV4Endpoint src, Ud
   be::store_u16(udp + 6, 0);
   be::store_u16(udp + 6, udp_checksum(src.address, dst.address, {udp, kUdpHeaderBytes}, data));
 
-  if (std::fwrite(head_.data(), 1, head_.size(), file_) != head_.size() ||
-      std::fwrite(data.data(), 1, kept, file_) != kept) {
-    ++write_errors_;
-    return false;
-  }
   ++records_;
-  return true;
+  return file_->append(head_, data);
 }
 
-bool PcapWriter::flush() {
-  if (!file_ || std::fflush(file_) != 0) {
-    ++write_errors_;
-    return false;
-  }
-  return true;
-}
+bool PcapWriter::flush() { return file_->flush(); }
 
 }  // namespace tgf::dis

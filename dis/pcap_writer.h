@@ -15,8 +15,9 @@
 /// then after each datagram handed to the socket
 ///   rec.write(datagram, {local_v4, local_port}, {dest_v4, dest_port});   // system_clock::now()
 /// write() does not allocate, lock or throw: the frame is built in a member buffer and goes
-/// through stdio's buffer (one 1 MiB buffer set at open); a failed write is counted in
-/// write_errors() (a full disk may leave a partial last record, which readers report). Not
+/// through an OutputFile (dis/output_file.h: one 1 MiB buffer allocated at open, only a regular
+/// file, written in whole records); a failed write is counted in write_errors() and the file is
+/// cut back to its last whole record, so a full disk never leaves a partial record. Not
 /// thread-safe: one writer per sending thread. flush() at a clean stop (the destructor does).
 /// Proven by tests/pcap/ (tshark decodes every recorded PDU as DIS; reader round trip) and
 /// tests/pcap_alloc (write and flush allocate nothing).
@@ -25,10 +26,11 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <memory>
 #include <span>
 #include <string>
+
+#include "dis/output_file.h"
 
 namespace tgf::dis {
 
@@ -49,7 +51,8 @@ inline constexpr std::size_t kMaxUdpPayload = 65535 - kIpv4HeaderBytes - kUdpHea
 
 class PcapWriter {
  public:
-  /// Creates (truncates) `path` and writes the global header. Throws tgf::Error on failure.
+  /// Creates (truncates) `path` and writes the global header. Throws tgf::Error on failure and
+  /// when `path` exists and is not a regular file.
   explicit PcapWriter(const std::string& path);
   ~PcapWriter();
   PcapWriter(const PcapWriter&) = delete;
@@ -64,17 +67,19 @@ class PcapWriter {
   /// Pushes stdio's buffer to the file. False on error.
   bool flush();
 
+  /// Records handed to write() (the file holds records() - records_lost()).
   std::uint64_t records() const { return records_; }
-  std::uint64_t write_errors() const { return write_errors_; }
+  std::uint64_t records_lost() const { return file_->records_lost(); }
+  std::uint64_t write_errors() const { return file_->write_errors(); }
+  int last_error() const { return file_->last_error(); }  ///< errno of the last failure
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
-  std::FILE* file_ = nullptr;
-  std::unique_ptr<char[]> stdio_buffer_;
+  std::unique_ptr<OutputFile> file_;
   std::array<std::byte, 16 + kEthernetHeaderBytes + kIpv4HeaderBytes + kUdpHeaderBytes> head_{};
   std::uint16_t ip_id_ = 0;
-  std::uint64_t records_ = 0, write_errors_ = 0;
+  std::uint64_t records_ = 0;
 };
 
 /// The Internet checksum (RFC 1071) of an IPv4 header (checksum field zero while summing).

@@ -249,7 +249,8 @@ constexpr std::array kTable = {
     .args = {arg<&DefineWaypoint::name>("name", A::waypoint),
              arg<&DefineWaypoint::lat_rad>("lat", A::latitude),
              arg<&DefineWaypoint::lon_rad>("lon", A::longitude)},
-    .help = "Define (or move) a named waypoint.",
+    .help = "Define (or move) a named waypoint. At most --max-user-waypoints (10000 by "
+            "default) are defined; a new one past it is REJECTED, moving one is always allowed.",
     .example = "DEFWPT SPY 52.54 4.85"}),
   declare<&commands::add_waypoint>({
     .verb = "ADDWPT", .group = "Route",
@@ -321,7 +322,9 @@ constexpr std::array kTable = {
     .example = "RATE 2"}),
   declare<&commands::status>({
     .verb = "STATUS", .group = "Simulation",
-    .help = "Report simulation time, rate, run state, aircraft count and tick statistics.",
+    .help = "Report simulation time, rate, run state, aircraft count and tick statistics, and "
+            "the write errors of the trace and the pcap recording (trace_errors, "
+            "record_errors).",
     .example = "STATUS"}),
   // --- session -------------------------------------------------------------------------------
   declare<&commands::help>({

@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/excerpt.h"
+#include "core/input_file.h"
+#include "core/yaml_reader.h"
 #include "dis/entity_type.h"
 
 namespace tgf::server {
@@ -48,19 +51,15 @@ unsigned field(std::string_view source, const YAML::Node& entry, std::string_vie
   unsigned v = 0;
   const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc() || p != t.data() + t.size() || v > max)
-    fail(source, n.Mark(), where, "'" + t + "' is not an integer in 0.." + std::to_string(max));
+    fail(source, n.Mark(), where, "'" + excerpt(t) + "' is not an integer in 0.." + std::to_string(max));
   return v;
 }
 
 }  // namespace
 
 DisEntityTypes DisEntityTypes::parse(std::string_view text, std::string_view source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    fail(source, e.mark, "YAML", e.msg);
-  }
+  // The shared reader: duplicate keys and a second document are refused there.
+  const YAML::Node root = yaml::parse(text, source).node();
   DisEntityTypes table;
   if (root.IsNull()) return table;
   if (!root.IsMap()) fail(source, root.Mark(), "table", "expected a mapping ICAO: {kind, ...}");
@@ -69,7 +68,7 @@ DisEntityTypes DisEntityTypes::parse(std::string_view text, std::string_view sou
     const std::string key = kv.first.Scalar();
     bool ok = !key.empty();
     for (char c : key) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-    if (!ok) fail(source, kv.first.Mark(), key, "not a type designator (letters, digits, _)");
+    if (!ok) fail(source, kv.first.Mark(), excerpt(key), "not a type designator (letters, digits, _)");
     const YAML::Node& e = kv.second;
     if (!e.IsMap()) fail(source, e.Mark(), key, "expected {" + allowed_fields() + "}");
     for (const auto& f : e) {
@@ -95,11 +94,7 @@ DisEntityTypes DisEntityTypes::parse(std::string_view text, std::string_view sou
 }
 
 DisEntityTypes DisEntityTypes::load_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot read the DIS entity type table");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path.string());
+  return parse(read_input_file(path.string(), "DIS entity type table"), path.string());
 }
 
 const dis::EntityType* DisEntityTypes::find(std::string_view designator) const {

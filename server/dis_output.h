@@ -78,6 +78,9 @@ class DisOutput {
 
   const dis::PublisherCounters* counters() const;
   std::uint64_t send_errors() const { return send_errors_; }
+  /// The --record pcap writer (null without --record).
+  dis::PcapWriter* recorder() { return recorder_.get(); }
+  const dis::PcapWriter* recorder() const { return recorder_.get(); }
 
  private:
   struct WorkerBuffer {

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -67,6 +68,15 @@ std::shared_ptr<tgf::perf::TypeCatalog> load_types(const tgf::server::ServerConf
 
 void setup_logging(const tgf::server::ServerConfig& c) {
   std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
+  if (!c.log_file.empty()) {
+    // spdlog would create missing directories: a mistyped path is an error, not a new folder.
+    const auto dir = c.log_file.has_parent_path() ? c.log_file.parent_path()
+                                                  : std::filesystem::path(".");
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+      throw tgf::Error("logging.file: " + c.log_file.string() + ": the directory " +
+                       dir.string() + " does not exist");
+  }
   if (!c.log_file.empty())
     sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(c.log_file.string(), true));
   auto logger = std::make_shared<spdlog::logger>("tgf", sinks.begin(), sinks.end());

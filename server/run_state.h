@@ -52,6 +52,8 @@ struct RunState {
   std::uint64_t steps = 0;
   bool paused = false;      ///< PAUSE
   bool dis_frozen = false;  ///< DIS Stop/Freeze
+  /// Failed writes of the --trace CSV and the --record pcap (STATUS reports them).
+  std::uint64_t trace_write_errors = 0, record_write_errors = 0;
   Clock::time_point start_wall, last_stats_wall;
 };
 

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/excerpt.h"
+#include "core/input_file.h"
 #include "core/units.h"
 #include "core/yaml_reader.h"
 #include "server/command_parser.h"
@@ -21,7 +23,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Command parse_line(const Field& at, const std::string& line) {
   auto r = parse_command(line);
   if (auto* e = std::get_if<ParseError>(&r))
-    at.fail("'" + line + "': " + std::string(to_string(e->code)) + " " + e->message);
+    at.fail("'" + excerpt(line) + "': " + std::string(to_string(e->code)) + " " +
+            excerpt(e->message, 4 * kExcerptChars));
   auto c = std::get<Command>(std::move(r));
   if (is_session_command(c)) at.fail("session commands are not allowed here");
   return c;
@@ -76,7 +79,8 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
     }
 
     auto add = [&](double t, const Field& at, const std::string& line) {
-      s.entries.push_back({t, parse_line(at, line), at.node().Mark().line + 1});
+      const YAML::Mark m = at.node().IsDefined() ? at.node().Mark() : YAML::Mark();
+      s.entries.push_back({t, parse_line(at, line), m.line + 1, m.column + 1, at.path()});
     };
 
     if (const Field wpts = root["waypoints"]) {
@@ -137,11 +141,7 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
 }
 
 Scenario load_scenario_file(const std::filesystem::path& path, bool strict) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot open scenario file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  const std::string text = os.str();
+  const std::string text = read_input_file(path.string(), "scenario file");
   const std::string source = path.filename().string();
   auto ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -154,11 +154,13 @@ Scenario load_scenario_file(const std::filesystem::path& path, bool strict) {
     s.warnings = std::move(script.warnings);
     s.summary = std::move(script.summary);
     s.lenient = !strict;
+    s.source = source;
     return s;
   }
   if (ext == ".yaml" || ext == ".yml") {
     Scenario s = parse_yaml_scenario(text, source);
     if (s.name.empty()) s.name = path.stem().string();
+    s.source = source;
     return s;
   }
   throw Error(path.string() + ": unknown scenario format (expected .yaml, .yml or .scn)");

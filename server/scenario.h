@@ -31,6 +31,9 @@ struct NavChoice {
 
 struct Scenario {
   std::string name;
+  /// The file it was read from (its name), which errors and warnings name; empty when parsed
+  /// from text, where `name` stands in.
+  std::string source;
   double isa_dev_K = 0.0;                  ///< ISA temperature offset [K]
   std::vector<dynamics::WindLayer> winds;  ///< wind profile (empty: calm)
   /// Navigation source, flight technical error and ILS error for every aircraft (seed 9, 11),

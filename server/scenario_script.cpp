@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/excerpt.h"
 #include "server/bluesky_dialect.h"
 #include "server/command_parser.h"
 #include "server/reply.h"
@@ -32,6 +33,14 @@ bool all_digits(std::string_view s) {
 }
 
 }  // namespace
+
+std::string scenario_entry_where(std::string_view source, const ScenarioEntry& e) {
+  std::string out = fmt::format("{}:{}", source, e.line);
+  if (e.column > 0) out += fmt::format(":{}", e.column);
+  out += ": ";
+  if (!e.field.empty()) out += e.field + ": ";
+  return out;
+}
 
 bool parse_scenario_time(std::string_view text, double& time_s) {
   text = trim(text);
@@ -154,7 +163,7 @@ ScenarioScript parse_scenario(std::string_view text, std::string_view source,
               "{}:{}: {}: the script ends here (later lines are not run); the run itself ends "
               "at --duration", source, line_no, d.verb));
         } else if (d.skip == SkipKind::unknown) {
-          const std::string verb = d.verb.empty() ? std::string(one.substr(0, 32)) : d.verb;
+          const std::string verb = d.verb.empty() ? excerpt(one.substr(0, 32)) : d.verb;
           if (options.skip_unknown_verbs || options.lenient) {
             ++skipped["unknown"][verb];
             script.warnings.push_back(fmt::format(
@@ -195,7 +204,7 @@ ScenarioScript parse_scenario(std::string_view text, std::string_view source,
                      true);
               continue;
             }
-            script.entries.push_back({t, std::move(cmd), line_no});
+            script.entries.push_back({t, std::move(cmd), line_no, 0, d.verb});
             ++run;
           }
         }

@@ -27,7 +27,13 @@ struct ScenarioEntry {
   double time_s = 0.0;  ///< simulation time at which to apply the command [s]
   Command command;
   int line = 0;  ///< 1-based line in the source
+  int column = 0;     ///< 1-based column of the field in a YAML scenario (0: not known)
+  std::string field;  ///< what the command came from: the YAML field path or the .scn verb
 };
+
+/// "SOURCE:LINE:COLUMN: FIELD: " (column and field when known): where an entry's command came
+/// from, as errors and warnings about it begin.
+std::string scenario_entry_where(std::string_view source, const ScenarioEntry& e);
 
 struct ScenarioOptions {
   bool skip_unknown_verbs = false;  ///< unknown verbs become warnings rather than errors

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/yaml_reader.h"
 #include "server/server_settings.h"
 
@@ -100,11 +101,8 @@ perf::GlobalParams apply_bank_limits(const ServerConfig& c, perf::GlobalParams g
 }
 
 void load_server_config_file(const std::filesystem::path& path, ServerConfig& config) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot open config file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  apply_server_config(os.str(), path.filename().string(), path.parent_path(), config);
+  apply_server_config(read_input_file(path.string(), "server config"), path.filename().string(),
+                      path.parent_path(), config);
 }
 
 }  // namespace tgf::server

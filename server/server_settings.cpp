@@ -87,6 +87,13 @@ const std::array kSettings = std::to_array<Setting>({
      .shown_default = "config/navdata", .example = "navdata",
      .set = [](ServerConfig& c, const V& v) { c.sim.navdata_dir = str(v); },
      .get = [](const ServerConfig& c) { return c.sim.navdata_dir; }},
+    {.name = "max-user-waypoints", .yaml = "max_user_waypoints", .flag = "--max-user-waypoints",
+     .value_name = "N", .type = T::integer, .lo = 0, .hi = 1000000,
+     .help = "Waypoints DEFWPT (and a scenario's waypoints) may define; past it DEFWPT is refused",
+     .set = [](ServerConfig& c, const V& v) { c.sim.max_user_waypoints = as<std::size_t>(v); },
+     .get = [](const ServerConfig& c) {
+       return int_text(static_cast<std::int64_t>(c.sim.max_user_waypoints));
+     }},
     {.name = "bada", .yaml = "bada_dir", .flag = "--bada", .value_name = "DIR", .type = T::path,
      .help = "A licensed BADA 3 directory (OPF/APF/GPF/SYNONYM.NEW); its types win",
      .shown_default = "none", .example = "/path/to/BADA_3",

@@ -55,13 +55,18 @@ Simulation::Simulation(const SimulationConfig& config,
                     .application = config_.dis.application},
         .time_reference = config_.dis.time_reference});
   }
-  if (!config_.trace_path.empty()) trace_ = std::make_unique<TraceWriter>(config_.trace_path);
+  if (!config_.trace_path.empty()) {
+    trace_ = std::make_unique<TraceWriter>(config_.trace_path);
+    trace_log_.emplace("--trace " + config_.trace_path, "rows");
+  }
+  if (dis_.recorder()) record_log_.emplace("--record " + dis_.recorder()->path(), "datagrams");
   if (!config_.navdata_dir.empty()) {
     auto& db = airspace_.navdb;
     db = nav::load_navdata_directory(config_.navdata_dir);
     spdlog::info("nav data: {} fixes, {} navaids, {} airports from {}", db.fix_count(),
                  db.navaid_count(), db.airport_count(), config_.navdata_dir);
   }
+  airspace_.navdb.set_max_user_fixes(config_.max_user_waypoints);
   if (!config_.dis_entity_types_file.empty())
     dis_.set_entity_types(DisEntityTypes::load_file(config_.dis_entity_types_file));
   run_.start_wall = run_.last_stats_wall = Clock::now();
@@ -70,7 +75,7 @@ Simulation::Simulation(const SimulationConfig& config,
 Simulation::~Simulation() = default;
 
 void Simulation::load(const Scenario& scenario) {
-  scenario_name_ = scenario.name;
+  scenario_name_ = scenario.source.empty() ? scenario.name : scenario.source;
   airspace_.env.dT_K = scenario.isa_dev_K;
   airspace_.nav = scenario.nav;
   airspace_.nav_overrides = scenario.nav_overrides;
@@ -86,7 +91,7 @@ void Simulation::load(const Scenario& scenario) {
     const auto& e = timeline_[timeline_next_++];
     const Reply r = apply(e.command);
     if (r.ok) continue;
-    const std::string what = scenario.name + ":" + std::to_string(e.line) + ": " +
+    const std::string what = scenario_entry_where(scenario_name_, e) +
                              std::string(to_string(r.code)) + " " + r.message;
     if (!scenario.lenient) throw Error(what);
     spdlog::warn("scenario {} (not run; the load goes on as in BlueSky)", what);
@@ -101,8 +106,8 @@ void Simulation::apply_due_scenario_commands() {
     const auto& e = timeline_[timeline_next_++];
     const Reply r = apply(e.command);
     if (!r.ok)
-      spdlog::warn("scenario {}:{} at t={:.2f}s: {} {}", scenario_name_, e.line, run_.sim_time_s,
-                   to_string(r.code), r.message);
+      spdlog::warn("scenario {}at t={:.2f}s: {} {}", scenario_entry_where(scenario_name_, e),
+                   run_.sim_time_s, to_string(r.code), r.message);
   }
 }
 
@@ -168,6 +173,18 @@ void Simulation::tick() {
     trace_->flush();
     next_trace_s_ += config_.trace_interval_s;
     if (next_trace_s_ <= run_.sim_time_s) next_trace_s_ = run_.sim_time_s + config_.trace_interval_s;
+  }
+  report_output_errors(now);
+}
+
+void Simulation::report_output_errors(Clock::time_point now) {
+  if (trace_) {
+    run_.trace_write_errors = trace_->write_errors();
+    trace_log_->update(trace_->write_errors(), trace_->rows_lost(), trace_->last_error(), now);
+  }
+  if (const dis::PcapWriter* rec = dis_.recorder()) {
+    run_.record_write_errors = rec->write_errors();
+    record_log_->update(rec->write_errors(), rec->records_lost(), rec->last_error(), now);
   }
 }
 
@@ -237,6 +254,16 @@ void Simulation::run() {
     periodic_outputs(end);
   }
   deactivate_all();
+  // The last rows and datagrams reach the files now, so their errors are reported too.
+  if (trace_) {
+    trace_->flush();
+    trace_log_->final_report(trace_->write_errors(), trace_->rows_lost(), trace_->last_error());
+  }
+  if (dis::PcapWriter* rec = dis_.recorder()) {
+    rec->flush();
+    record_log_->final_report(rec->write_errors(), rec->records_lost(), rec->last_error());
+  }
+  report_output_errors(Clock::now());
   spdlog::info("stopped at t={:.1f}s after {} steps; {} aircraft deactivated", run_.sim_time_s,
                run_.steps, traffic_.size());
 }

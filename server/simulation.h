@@ -37,6 +37,7 @@
 #include "server/run_state.h"
 #include "server/scenario.h"
 #include "server/tick_stats.h"
+#include "server/output_error_log.h"
 #include "server/trace_writer.h"
 #include "server/traffic.h"
 #include "server/worker_pool.h"
@@ -62,6 +63,9 @@ struct SimulationConfig {
   double trace_interval_s = 1.0;   ///< simulated seconds between trace rows
   std::size_t command_queue_capacity = 4096;
   std::string navdata_dir;  ///< nav data YAML folder (fixes, navaids, airports), "" = none
+  /// User waypoints (DEFWPT) the run may hold: a bound on the memory a client can make it
+  /// take, as routes are bounded at guidance::kMaxLegs legs (nav::kDefaultMaxUserFixes).
+  std::size_t max_user_waypoints = nav::kDefaultMaxUserFixes;
   /// DIS entity types by ICAO designator (YAML, server/dis_entity_types.h), "" = generic only
   std::string dis_entity_types_file;
 };
@@ -124,6 +128,8 @@ class Simulation final : public CommandHandler {
   void step_and_encode(std::size_t begin, std::size_t end, unsigned worker);
   void poll_exercise_control();
   void periodic_outputs(Clock::time_point now);
+  /// Counts the trace's and the recording's write errors into run_ and logs them (rate-limited).
+  void report_output_errors(Clock::time_point now);
 
   SimulationConfig config_;
   Traffic traffic_;
@@ -141,6 +147,7 @@ class Simulation final : public CommandHandler {
 
   RunState run_;
   std::unique_ptr<TraceWriter> trace_;
+  std::optional<OutputErrorLog> trace_log_, record_log_;
   double next_trace_s_ = 0.0;
   // When the running tick was due (set by run() around tick()): its PDUs describe the state at
   // that instant, so lateness does not show up as dead-reckoning error (see simulation.cpp).

@@ -1,6 +1,7 @@
 #include "server/trace_writer.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "adm/dynamics/derived_state.h"
@@ -31,15 +32,13 @@ const char* TraceWriter::header() {
          "track_deg,bank_deg,gs_kt,mass_kg,thrust_n,cl,config,region";
 }
 
-TraceWriter::TraceWriter(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw Error("--trace " + path + ": cannot open for writing: " + std::strerror(errno));
-  std::fprintf(file_, "%s\n", header());
+TraceWriter::TraceWriter(const std::string& path)
+    : path_(path), file_(std::make_unique<dis::OutputFile>(path, "--trace")) {
+  if (!file_->append(std::string(header()) + "\n") || !file_->flush())
+    throw Error("--trace " + path + ": cannot write: " + std::strerror(file_->last_error()));
 }
 
-TraceWriter::~TraceWriter() {
-  if (file_) std::fclose(file_);
-}
+TraceWriter::~TraceWriter() = default;
 
 void TraceWriter::write(double time_s, const Flight& f, const dynamics::Environment& env) {
   using namespace units;
@@ -48,18 +47,20 @@ void TraceWriter::write(double time_s, const Flight& f, const dynamics::Environm
   const auto& r = ac.last_step();
   const dynamics::Controls u = ac.last_controls();
   const auto d = dynamics::derive(ac.model().type(), env, u, x);
-  std::fprintf(
-      file_,
+  char row[1024];
+  const int n = std::snprintf(
+      row, sizeof row,
       "%.2f,%s,%s,%.7f,%.7f,%.1f,%.2f,%.2f,%.4f,%.0f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%.4f,%s,%s\n",
       time_s, f.callsign.c_str(), ac.model().type().code.c_str(), rad_to_deg(x.position.lat_rad),
       rad_to_deg(x.position.lon_rad), m_to_ft(x.position.h_m), mps_to_kt(d.cas_mps),
       mps_to_kt(x.tas_mps), d.mach, mps_to_fpm(d.vertical_speed_mps), rad_to_deg(x.psi_rad),
       rad_to_deg(d.track_rad), rad_to_deg(x.phi_rad), mps_to_kt(d.ground_speed_mps), x.mass_kg,
       r.thrust_N, r.cl, config_name(u.config), control::region_name(r.region));
+  // A row longer than the buffer (it cannot be: callsigns and codes are short) is not cut.
+  if (n > 0 && static_cast<std::size_t>(n) < sizeof row)
+    file_->append(std::string_view(row, static_cast<std::size_t>(n)));
 }
 
-void TraceWriter::flush() {
-  std::fflush(file_);
-}
+bool TraceWriter::flush() { return file_->flush(); }
 
 }  // namespace tgf::server

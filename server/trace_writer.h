@@ -6,30 +6,41 @@
 ///   heading_deg, track_deg, bank_deg, gs_kt, mass_kg, thrust_n, cl, config, region
 /// Aviation units as a person reads a trace; headings and tracks true. Written on the
 /// simulation thread at the trace interval (not per tick), buffered, flushed at each interval.
+/// The file is a dis::OutputFile: a regular file only (--trace /dev/full is refused at start),
+/// written in whole rows; a failed write (full disk, EFBIG) is counted (write_errors(), in
+/// STATUS) and the file is cut back to its last whole row. The caller logs the errors.
 
-#include <cstdio>
+#include <memory>
 #include <string>
 
+#include "dis/output_file.h"
 #include "server/flight.h"
 
 namespace tgf::server {
 
 class TraceWriter {
  public:
-  /// Opens (truncates) the file and writes the header; throws tgf::Error when it cannot.
+  /// Opens (truncates) the file and writes the header; throws tgf::Error when it cannot or when
+  /// `path` exists and is not a regular file.
   explicit TraceWriter(const std::string& path);
   ~TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
   void write(double time_s, const Flight& flight, const dynamics::Environment& env);
-  void flush();
+  /// False when the buffered rows could not be written.
+  bool flush();
+
+  std::uint64_t write_errors() const { return file_->write_errors(); }
+  std::uint64_t rows_lost() const { return file_->records_lost(); }
+  int last_error() const { return file_->last_error(); }
+  const std::string& path() const { return path_; }
 
   static const char* header();
 
  private:
-  std::FILE* file_ = nullptr;
   std::string path_;
+  std::unique_ptr<dis::OutputFile> file_;
 };
 
 }  // namespace tgf::server

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_reader.h"
 
 namespace tgf::server {
 
@@ -18,7 +20,8 @@ std::vector<TypeStandIn> load_type_standins(const std::filesystem::path& path) {
   const std::string where = path.string();
   std::vector<TypeStandIn> out;
   try {
-    const YAML::Node root = YAML::LoadFile(where);
+    const YAML::Node root =
+        yaml::parse(read_input_file(where, "type stand-in table"), where).node();
     const YAML::Node list = root["standins"];
     if (!list || !list.IsSequence()) throw Error(where + ": expected a 'standins' list");
     for (const YAML::Node& n : list) {

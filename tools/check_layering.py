@@ -71,9 +71,10 @@ PURE_FORBIDDEN = (
     ("iostream", "I/O"), ("fstream", "I/O"), ("filesystem", "I/O"), ("cstdio", "I/O"),
     ("stdio.h", "I/O"),
 )
-# The exceptions: the start-up readers of the BADA, open-fleet and nav-data loaders, and the
+# The exceptions: core's bounded input-file reader, the start-up readers of the BADA, open-fleet and nav-data loaders, and the
 # PTF table's snprintf formatting (text out, no file access).
 IO_ALLOWED = {
+    "core/input_file.cpp": ("filesystem", "fstream"),  # the one bounded file reader
     "adm/navigation/nav_directory_loader.cpp": ("filesystem", "fstream"),
     "adm/performance/bada_loader.h": ("filesystem",),
     "adm/performance/bada_loader.cpp": ("filesystem", "fstream"),

@@ -96,7 +96,14 @@ void NavDatabase::define_fix(const std::string& id, const LatLon& pos) {
       std::abs(pos.lat_rad) > units::deg_to_rad(89.9) || std::abs(pos.lon_rad) > 3.15)
     throw Error("DEFWPT " + id + ": position (" + std::to_string(units::rad_to_deg(pos.lat_rad)) +
                 ", " + std::to_string(units::rad_to_deg(pos.lon_rad)) + ") deg is not valid");
+  const auto it = fixes_.find(id);
+  const bool counted = it != fixes_.end() && it->second.source == "DEFWPT";
+  if (!counted && user_fixes_ >= max_user_fixes_)
+    throw Error("DEFWPT " + id + ": " + std::to_string(user_fixes_) +
+                " user waypoints are defined, the maximum (--max-user-waypoints); move one of "
+                "them or raise the limit");
   fixes_[id] = Fix{id, {pos.lat_rad, units::wrap_pi(pos.lon_rad)}, "DEFWPT"};
+  if (!counted) ++user_fixes_;
 }
 
 const Fix* NavDatabase::fix(std::string_view id) const {

@@ -77,6 +77,10 @@ struct NamedPoint {
   bool vor_dme = false;  ///< a navaid with both a VOR and a DME (chapter 9 station selection)
 };
 
+/// The default cap on DEFWPT fixes: 10,000 [PROPOSED]. A TRACON's nav data has a few
+/// thousand named points; 121,840 DEFWPT grew the heap by 18 MB with no limit (issue 13).
+inline constexpr std::size_t kDefaultMaxUserFixes = 10000;
+
 class NavDatabase {
  public:
   /// Parses one YAML document and merges it (a later definition of an id replaces the earlier
@@ -84,7 +88,13 @@ class NavDatabase {
   void load_yaml(std::string_view text, std::string_view source);
   /// DEFWPT: defines (or redefines) a user fix; throws tgf::Error on a non-finite or polar
   /// position or an empty id.
+  /// A new user fix beyond max_user_fixes() is refused (tgf::Error naming the cap); moving an
+  /// existing user fix always works.
   void define_fix(const std::string& id, const LatLon& pos);
+  /// The number of fixes DEFWPT may define (not counting the nav data's own).
+  void set_max_user_fixes(std::size_t n) { max_user_fixes_ = n; }
+  std::size_t max_user_fixes() const { return max_user_fixes_; }
+  std::size_t user_fix_count() const { return user_fixes_; }
 
   const Fix* fix(std::string_view id) const;
   const Navaid* navaid(std::string_view id) const;
@@ -104,6 +114,7 @@ class NavDatabase {
   std::map<std::string, Fix, std::less<>> fixes_;
   std::map<std::string, Navaid, std::less<>> navaids_;
   std::map<std::string, Airport, std::less<>> airports_;
+  std::size_t max_user_fixes_ = kDefaultMaxUserFixes, user_fixes_ = 0;
 };
 
 /// Start-up helper (the one I/O exception of adm): loads every *.yaml file of a directory in

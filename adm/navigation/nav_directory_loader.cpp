@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "adm/navigation/nav_database.h"
 
 namespace tgf::nav {
@@ -21,11 +22,7 @@ NavDatabase load_navdata_directory(const std::string& dir) {
   std::sort(files.begin(), files.end());
   NavDatabase db;
   for (const auto& p : files) {
-    std::ifstream in(p);
-    if (!in) throw Error("navdata: cannot read '" + p.string() + "'");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    db.load_yaml(ss.str(), p.string());
+    db.load_yaml(read_input_file(p.string(), "nav data file"), p.string());
   }
   return db;
 }

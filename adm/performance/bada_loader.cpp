@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/excerpt.h"
+#include "core/input_file.h"
 #include "core/units.h"
 
 namespace tgf::perf {
@@ -146,7 +148,7 @@ class BadaText {
   [[noreturn]] void fail(int line, std::string_view field, std::string_view value,
                          std::string_view what) const {
     std::string msg = file_ + ":" + std::to_string(line) + ": field " + std::string(field) + ": ";
-    msg += "'" + std::string(value) + "' " + std::string(what);
+    msg += "'" + excerpt(value) + "' " + std::string(what);
     throw Error(msg);
   }
 
@@ -446,11 +448,15 @@ void parse_ground(const BadaText& t, const Block& b, AircraftType& a) {
 }
 
 std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw Error(p.string() + ": cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string text = read_input_file(p.string(), "BADA file");
+  // BADA files are ASCII text: a NUL or other control byte means a binary or corrupt file.
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != 0x1a)
+      throw Error(p.string() + ": byte " + std::to_string(i) + " is " +
+                  excerpt(text.substr(i, 1)) + ": not a BADA text file");
+  }
+  return text;
 }
 
 /// The file in `dir` named `stem` + `ext`, matching the extension case-insensitively.
@@ -688,11 +694,16 @@ TypeCatalog load_bada_directory(const std::filesystem::path& dir) {
     types.push_back(std::move(a));
   }
 
+  // SYNONYM.NEW is what maps ICAO designators to the models: without it (or with no entry)
+  // BADA would load and never be flown, so both are refused.
   const fs::path syn = sibling(dir, "SYNONYM", ".NEW");
-  if (!syn.empty()) {
+  if (syn.empty()) throw Error(dir.string() + ": holds no SYNONYM.NEW file");
+  {
     const std::string file = syn.filename().string();
-    std::map<std::string, std::string> seen;  // synonym -> model
-    for (const auto& e : parse_synonyms(read_file(syn), file)) {
+    const auto entries = parse_synonyms(read_file(syn), file);
+    if (entries.empty()) throw Error(syn.string() + ": no synonym line (CD ...)");
+    std::map<std::string, std::pair<std::string, int>> seen;  // synonym -> model, line
+    for (const auto& e : entries) {
       const auto where = file + ":" + std::to_string(e.line) + ": field ";
       const auto target = by_code.find(upper(e.file_code));
       if (target == by_code.end()) {
@@ -703,12 +714,10 @@ TypeCatalog load_bada_directory(const std::filesystem::path& dir) {
         throw Error(where + "CODE: '" + e.code + "' is the code of another model");
       }
       if (const auto it = seen.find(key); it != seen.end()) {
-        if (it->second != target->first) {
-          throw Error(where + "CODE: '" + e.code + "' is already a synonym of " + it->second);
-        }
-        continue;
+        throw Error(where + "CODE: '" + excerpt(e.code) + "' is listed twice (first at line " +
+                    std::to_string(it->second.second) + ", for " + it->second.first + ")");
       }
-      seen.emplace(key, target->first);
+      seen.emplace(key, std::make_pair(target->first, e.line));
       if (key != upper(types[target->second].code)) {
         types[target->second].synonyms.push_back(e.code);
       }

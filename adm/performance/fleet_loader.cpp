@@ -16,6 +16,8 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/excerpt.h"
+#include "core/input_file.h"
 #include "core/units.h"
 #include "core/yaml_reader.h"
 
@@ -279,7 +281,7 @@ AircraftType parse_fleet_type(std::string_view yaml_text, std::string_view file_
     }
     t.code = r.scalar(top, "", "icao");
     if (!is_designator(t.code)) {
-      r.fail(top["icao"], "icao", "'" + t.code + "' is not an ICAO type designator");
+      r.fail(top["icao"], "icao", "'" + excerpt(t.code) + "' is not an ICAO type designator");
     }
     t.name = r.scalar(top, "", "name");
     if (t.name.empty()) r.fail(top["name"], "name", "empty");
@@ -295,7 +297,7 @@ AircraftType parse_fleet_type(std::string_view yaml_text, std::string_view file_
                      "' is not an ICAO type designator");
         }
         if (!seen.insert(syn[i].Scalar()).second) {
-          r.fail(syn[i], path, "'" + syn[i].Scalar() + "' is listed twice (or is the icao code)");
+          r.fail(syn[i], path, "'" + excerpt(syn[i].Scalar()) + "' is listed twice (or is the icao code)");
         }
         t.synonyms.push_back(syn[i].Scalar());
       }
@@ -382,11 +384,7 @@ std::vector<AircraftType> load_fleet_directory(const std::filesystem::path& dir)
   std::vector<AircraftType> fleet;
   std::map<std::string, std::string> owner;  // designator or synonym -> file that claims it
   for (const auto& path : files) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path.string() + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    AircraftType t = parse_fleet_type(text.str(), path.string());
+    AircraftType t = parse_fleet_type(read_input_file(path.string(), "fleet file"), path.string());
     if (path.stem().string() != t.code) {
       throw Error(path.string() + ": icao: '" + t.code +
                   "' does not match the file name (expected " + t.code + ".yaml)");

@@ -14,16 +14,18 @@ using namespace units;
 Reply status(const QueryStatus&, SimulationContext& ctx) {
   const RunState& run = ctx.run;
   const auto s = run.status_snapshot(ctx.traffic.size(), std::chrono::steady_clock::now());
-  char b[400];
+  char b[480];
   std::snprintf(b, sizeof b,
                 "t=%.1fs %s rate=%.2f%s aircraft=%zu tick p50=%.2fms p99=%.2fms max=%.2fms "
                 "late p99=%.2fms max=%.2fms overruns=%llu slip=%.2fs pdus/s=%.0f bytes/s=%.0f "
-                "send_errors=%llu",
+                "send_errors=%llu trace_errors=%llu record_errors=%llu",
                 run.sim_time_s, run.stopped() ? "paused" : "running", run.pacer.speed(),
                 run.as_fast_as_possible ? " (as fast as possible)" : "", s.aircraft,
                 s.tick_p50_ms, s.tick_p99_ms, s.tick_max_ms, s.late_p99_ms, s.late_max_ms,
                 static_cast<unsigned long long>(s.total_overruns), s.slip_s, s.pdus_per_s,
-                s.bytes_per_s, static_cast<unsigned long long>(ctx.dis.send_errors()));
+                s.bytes_per_s, static_cast<unsigned long long>(ctx.dis.send_errors()),
+                static_cast<unsigned long long>(run.trace_write_errors),
+                static_cast<unsigned long long>(run.record_write_errors));
   return Reply::success(b, {{"time_s", run.sim_time_s},
                             {"paused", run.stopped()},
                             {"rate", run.pacer.speed()},
@@ -37,7 +39,9 @@ Reply status(const QueryStatus&, SimulationContext& ctx) {
                             {"slip_s", s.slip_s},
                             {"pdus_per_s", s.pdus_per_s},
                             {"bytes_per_s", s.bytes_per_s},
-                            {"send_errors", ctx.dis.send_errors()}});
+                            {"send_errors", ctx.dis.send_errors()},
+                            {"trace_errors", run.trace_write_errors},
+                            {"record_errors", run.record_write_errors}});
 }
 
 Reply wind(const SetWind& c, SimulationContext& ctx) {

@@ -3,6 +3,7 @@
 // factors), every synonym, and malformed inputs, each of which must give a tgf::Error naming
 // file, line and field. These tests parse untrusted text: they also run under ASan/UBSan.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,6 +25,7 @@ using tgf::test::cd_lines;
 using tgf::test::kBadaClasses;
 using tgf::test::line_of;
 using tgf::test::read_text;
+using ::testing::HasSubstr;
 
 // Independent unit factors (ICAO Annex 5 / NIST SP 811), not units.h.
 constexpr double kFt = 0.3048;
@@ -381,6 +383,32 @@ TEST_F(BadaDirCopy, UnknownSynonymTargetNamesFileLineAndField) {
   write("SYNONYM.NEW", replace_once(syn, a320, a320.substr(0, a320.size() - 6) + "ZZZ___"));
   expect_error([&] { perf::load_bada_directory(dir_); }, "SYNONYM.NEW", line_of(syn, a320), "FILE",
                "ZZZ___");
+}
+
+// An empty, missing or binary SYNONYM.NEW was ignored (BADA loaded, never flown) and a
+// duplicate synonym accepted (issue 13): each is refused with the reason.
+TEST_F(BadaDirCopy, IncompleteOrBinarySynonymFilesAreRefused) {
+  const std::string syn = read_text(dir_ / "SYNONYM.NEW");
+  const auto error = [&] {
+    try {
+      perf::load_bada_directory(dir_);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  std::filesystem::remove(dir_ / "SYNONYM.NEW");
+  EXPECT_THAT(error(), HasSubstr(": holds no SYNONYM.NEW file"));
+  write("SYNONYM.NEW", "");
+  EXPECT_THAT(error(), HasSubstr("SYNONYM.NEW: no synonym line (CD ...)"));
+  write("SYNONYM.NEW", std::string("CD * A320\0\x01", 11));
+  EXPECT_THAT(error(), HasSubstr("SYNONYM.NEW: byte 9 is \\x00: not a BADA text file"));
+  const std::string a320 = "CD * A320   AIRBUS              A320-231                 J2M___";
+  write("SYNONYM.NEW", syn + a320 + "\n");
+  EXPECT_THAT(error(), HasSubstr("field CODE: 'A320' is listed twice (first at line " +
+                                 std::to_string(line_of(syn, a320)) + ", for J2M___)"));
+  write("SYNONYM.NEW", syn);
+  EXPECT_EQ(error(), "(no error)");
 }
 
 TEST_F(BadaDirCopy, MissingApfAndMissingFolderAreErrors) {

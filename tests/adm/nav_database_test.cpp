@@ -131,6 +131,29 @@ TEST(NavDatabase, DefwptDefinesAndRedefinesAndRejectsBadPositions) {
   EXPECT_THROW(db.define_fix("N", {std::nan(""), 0}), Error);
 }
 
+TEST(NavDatabase, UserFixesAreCappedAndMovingOneIsAlwaysAllowed) {
+  // 121,840 DEFWPT grew the heap by 18 MB with no limit (issue 13).
+  NavDatabase db;
+  EXPECT_EQ(db.max_user_fixes(), kDefaultMaxUserFixes);
+  db.set_max_user_fixes(2);
+  db.define_fix("ONE", {deg_to_rad(40), deg_to_rad(-73)});
+  db.define_fix("TWO", {deg_to_rad(40), deg_to_rad(-72)});
+  try {
+    db.define_fix("THREE", {deg_to_rad(40), deg_to_rad(-71)});
+    ADD_FAILURE() << "the third user fix was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "DEFWPT THREE: 2 user waypoints are defined, the maximum (--max-user-waypoints); "
+              "move one of them or raise the limit");
+  }
+  EXPECT_FALSE(db.point("THREE"));
+  db.define_fix("TWO", {deg_to_rad(41), deg_to_rad(-72)});  // moving one is not a new one
+  EXPECT_NEAR(rad_to_deg(db.point("TWO")->pos.lat_rad), 41.0, 1e-12);
+  EXPECT_EQ(db.user_fix_count(), 2u);
+  db.set_max_user_fixes(0);
+  EXPECT_THROW(db.define_fix("FOUR", {0, 0}), Error);
+}
+
 TEST(NavDatabase, SampleRegionLoadsAndIsSelfConsistent) {
   const NavDatabase db =
       nav::load_navdata_directory(std::string(TGF_SOURCE_DIR) + "/config/navdata");

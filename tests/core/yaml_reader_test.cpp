@@ -118,5 +118,28 @@ TEST(YamlReader, EmptyDocumentsAndRangeTexts) {
   EXPECT_EQ(range_text(0.01, 1000), "[0.01, 1000]");
 }
 
+TEST(YamlReader, ASecondDocumentIsRefused) {
+  // yaml-cpp's Load kept the first document and silently dropped the rest (issue 13).
+  EXPECT_EQ(error_of([] { parse("a: 1\n---\na: 2\n", "m.yaml"); }),
+            "m.yaml:3:1: a second YAML document ('---'): a file holds one document");
+  EXPECT_THAT(error_of([] { parse("a: 1\n---\n", "m.yaml"); }),
+              HasSubstr("a second YAML document"));
+  // One document introduced by '---' (and ended by '...') is one document.
+  EXPECT_EQ(parse("---\na: 1\n...\n", "m.yaml")["a"].integer(0, 5), 1);
+}
+
+TEST(YamlReader, QuotedValuesAreEscapedAndCut) {
+  // Raw binary and whole 1 MB fields were echoed into messages (issue 13).
+  const std::string big = "n: " + std::string(1 << 20, '7') + "x\n";
+  const std::string msg = error_of([&] { parse(big, "b.yaml")["n"].number(0, 1); });
+  EXPECT_LT(msg.size(), 200u) << msg.size();
+  EXPECT_THAT(msg, HasSubstr("b.yaml:1:4: n: '7777"));
+  EXPECT_THAT(msg, HasSubstr("... (1048577 bytes)' is not a number"));
+  const Field root = parse("flag: \"on\\x01\\u00e9\"\n", "b.yaml");
+  EXPECT_EQ(error_of([&] { root["flag"].boolean(); }),
+            "b.yaml:1:7: flag: 'on\\x01\\xc3\\xa9' is not a boolean (allowed: true, false, yes, "
+            "no, on, off)");
+}
+
 }  // namespace
 }  // namespace tgf::yaml

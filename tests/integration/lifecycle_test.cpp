@@ -306,7 +306,7 @@ TEST(Lifecycle, ScnLoadsAsBlueSkyDoesWithoutStrict) {
   const auto r = run_server(args, dir);
   ASSERT_TRUE(r.status && r.status->exited) << r.output;
   EXPECT_EQ(r.status->code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("lenient:1: REJECTED"));
+  EXPECT_THAT(r.output, HasSubstr("lenient.scn:1: CRE: REJECTED"));
   EXPECT_THAT(r.output, HasSubstr("ceiling"));
   EXPECT_THAT(r.output, HasSubstr("nothing can resume it"));
   EXPECT_THAT(r.output, HasSubstr("stopped at t=10.0s"));

@@ -24,6 +24,18 @@ TEST_F(RouteCommands, ARunwayNameIsNotAUserWaypoint) {
   EXPECT_EQ(p.run("DEFWPT EHAM/18R 52.3 4.7").code, ErrorCode::rejected);
 }
 
+TEST_F(RouteCommands, DefwptPastTheCapIsRefusedAndDefinesNothing) {
+  p.airspace.navdb.set_max_user_fixes(4);  // SPY, EEL and TOPPA are defined
+  ASSERT_TRUE(p.run("DEFWPT FOURTH 52.0 4.0").ok);
+  const Reply r = p.run("DEFWPT FIFTH 52.1 4.1");
+  EXPECT_EQ(r.code, ErrorCode::rejected);
+  EXPECT_EQ(r.message,
+            "DEFWPT FIFTH: 4 user waypoints are defined, the maximum (--max-user-waypoints); "
+            "move one of them or raise the limit");
+  EXPECT_EQ(p.run("ADDWPT KLM123 FIFTH").code, ErrorCode::unknown_waypoint);
+  EXPECT_TRUE(p.run("DEFWPT SPY 52.6 4.9").ok) << "moving a defined waypoint stays allowed";
+}
+
 TEST_F(RouteCommands, AMachConstraintIsRefusedAndTheRouteKept) {
   EXPECT_EQ(p.run("ADDWPT KLM123 SPY FL100 M0.7").code, ErrorCode::rejected);
   EXPECT_EQ(route().route().size(), 0u);

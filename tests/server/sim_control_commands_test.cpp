@@ -23,6 +23,17 @@ TEST(SimControlCommands, PauseAndResumeTheRunState) {
   EXPECT_TRUE(p.run_state.stopped());
 }
 
+TEST(SimControlCommands, StatusCountsTraceAndRecordWriteErrors) {
+  test::ContextParts p;
+  EXPECT_NE(p.run("STATUS").message.find(" trace_errors=0 record_errors=0"), std::string::npos);
+  p.run_state.trace_write_errors = 3;  // what Simulation counts from its TraceWriter
+  p.run_state.record_write_errors = 5;
+  const Reply r = p.run("STATUS");
+  EXPECT_NE(r.message.find(" trace_errors=3 record_errors=5"), std::string::npos) << r.message;
+  EXPECT_EQ(r.data.at("trace_errors").get<int>(), 3);
+  EXPECT_EQ(r.data.at("record_errors").get<int>(), 5);
+}
+
 TEST(SimControlCommands, RateSetsThePace) {
   test::ContextParts p;
   ASSERT_TRUE(p.run("RATE 2").ok);
