@@ -85,7 +85,7 @@ TEST(ApproachEnergy, VectoredDistanceReferenceCases_Fig10_5) {
 
 TEST(ApproachEnergy, FlapSetAndLimitSpeedsFollowTable10_1) {
   const perf::AircraftType* t = test::fleet_type("A320");
-  if (!t) GTEST_SKIP() << "A320 not in the open fleet";
+  ASSERT_TRUE(t) << "A320 not in the open fleet";
   const FlapSpeeds s = flap_speeds(*t, t->m_ref_kg);
   const double vref =
       1.3 * perf::stall_speed_cas_mps(*t, perf::Config::landing, t->m_ref_kg);
@@ -102,7 +102,7 @@ class EnergyManager : public ::testing::Test {
  protected:
   void SetUp() override {
     type_ = test::fleet_type("A320");
-    if (!type_) GTEST_SKIP() << "A320 not in the open fleet";
+    ASSERT_TRUE(type_) << "A320 not in the open fleet";
   }
   // The worked example's situation: 7,000 ft above the runway, 21 nm, idle at L/D 16.
   EnergyInputs example(double cas_kt) const {

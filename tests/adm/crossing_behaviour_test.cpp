@@ -177,7 +177,7 @@ class CrossingRestriction : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
     type_ = test::fleet_type(GetParam().code);
-    if (!type_) GTEST_SKIP() << "open fleet type " << GetParam().code << " not found";
+    ASSERT_TRUE(type_) << "open fleet type " << GetParam().code << " not found";
   }
   const perf::AircraftType* type_ = nullptr;
 };

@@ -23,7 +23,7 @@ class Planner : public ::testing::Test {
  protected:
   void SetUp() override {
     type_ = test::fleet_type("A320");
-    if (!type_) GTEST_SKIP() << "A320 not in the open fleet";
+    ASSERT_TRUE(type_) << "A320 not in the open fleet";
   }
   PlannerInput level(double h_ft, double cas_kt) const {
     PlannerInput in;

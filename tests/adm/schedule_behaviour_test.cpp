@@ -30,7 +30,7 @@ class Schedules : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
     type_ = test::fleet_type(GetParam());
-    if (!type_) GTEST_SKIP() << "open fleet type " << GetParam() << " not found";
+    ASSERT_TRUE(type_) << "open fleet type " << GetParam() << " not found";
     model_ = std::make_unique<AircraftModel>(*type_, test::global_params(), kDt_s);
   }
   Aircraft make(double h_ft, double cas_mps) const {

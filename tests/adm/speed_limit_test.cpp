@@ -55,7 +55,7 @@ TEST(SpeedLimit, RuleOnIsTheBadaScheduleDeceleratingBefore10000Ft) {
 
 TEST(SpeedLimit, RuleOffFliesTheApfSpeedsBelow10000Ft) {
   const perf::AircraftType* t = test::fleet_type("A320");
-  if (!t) GTEST_SKIP() << "A320 not in the open fleet";
+  ASSERT_TRUE(t) << "A320 not in the open fleet";
   const perf::ProcedureSpeeds& apf = t->average_speeds();
   ASSERT_GT(apf.v_cl1_cas_mps, kt_to_mps(250)) << "the A320's APF climb CAS is 300 kt";
   const SpeedLimitRule off{false};

@@ -137,7 +137,7 @@ CaptureRun fly(double wind_from_deg, double wind_kt, bool direct_first) {
 }
 
 TEST(VectorThenIntercept, A320KeepsItsVectorUntilTheRouteThenSettles_Seed12_6) {
-  if (!test::fleet_type("A320")) GTEST_SKIP() << "open fleet A320 not found";
+  ASSERT_TRUE(test::fleet_type("A320")) << "open fleet A320 not found";
   // Calm, then 50 kt crosswinds from the west and the east (the northbound leg).
   for (const auto& [from, kt] : {std::pair{0.0, 0.0}, {270.0, 50.0}, {90.0, 50.0}}) {
     for (bool direct_first : {false, true}) {

@@ -25,7 +25,7 @@ class VerticalSeam : public ::testing::Test {
  protected:
   void SetUp() override {
     type_ = test::fleet_type("A320");
-    if (!type_) GTEST_SKIP() << "A320 not in the open fleet";
+    ASSERT_TRUE(type_) << "A320 not in the open fleet";
     model_ = std::make_unique<AircraftModel>(*type_, test::global_params(), 0.5);
   }
   const perf::AircraftType* type_ = nullptr;

@@ -18,7 +18,7 @@ using test::g_allocations;
 
 TEST(VerticalGuidance, PlannerSeamAndEnergyManagerDoNotAllocate) {
   const perf::AircraftType* type = test::fleet_type("A320");
-  if (!type) GTEST_SKIP() << "open fleet type A320 not found";
+  ASSERT_TRUE(type) << "open fleet type A320 not found";
   const AircraftModel model(*type, test::global_params(), 0.5);
   dynamics::Environment env;
   const double h0 = units::ft_to_m(35000);
