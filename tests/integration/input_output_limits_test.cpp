@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -119,9 +120,11 @@ TEST(OutputErrors, TraceToDevFullIsRefused) {
   auto args = head_args(dir, dir.write("ok.yaml", "aircraft:\n" + aircraft("F1")));
   args.insert(args.end(), {"--fast-time", "--duration", "10", "--trace", "/dev/full"});
   expect_refused(args, dir, {"--trace /dev/full: not a regular file (refused)"});
-  args.back() = "/dev/full";
+  // --record needs DIS on; loopback only.
+  args.erase(std::find(args.begin(), args.end(), "--no-dis"));
   args[args.size() - 2] = "--record";
-  expect_refused(args, dir, {"/dev/full: not a regular file (refused)"});
+  args.insert(args.end(), {"--dis-dest", "127.0.0.1:9"});
+  expect_refused(args, dir, {"pcap /dev/full: not a regular file (refused)"});
 }
 
 TEST(OutputErrors, ATraceThatCannotBeWrittenIsLoggedOnceAndEndsWithAWholeRow) {
@@ -153,8 +156,9 @@ TEST(OutputErrors, ATraceThatCannotBeWrittenIsLoggedOnceAndEndsWithAWholeRow) {
   // Logged once during the run (rate-limited to a minute; the run takes seconds) and once at
   // the end with the totals.
   const auto second = r.output.find(warn, first + 1);
-  if (second != std::string::npos)
+  if (second != std::string::npos) {
     EXPECT_EQ(r.output.find(warn, second + 1), std::string::npos) << r.output;
+  }
   EXPECT_THAT(r.output, HasSubstr("rows lost so far"));
 
   std::ifstream in(trace, std::ios::binary);
