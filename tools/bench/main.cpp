@@ -4,6 +4,7 @@
 //   tgf-bench --aircraft N --duration S [--threads T] [--real-time] [--dt DT] [--seed K]
 //             [--dis-dest HOST:PORT] [--no-dis] [--dis-bundle BYTES] [--fleet DIR]
 //             [--plot FILE.png]
+//   tgf-bench --soak --aircraft N --duration S [--soak-sample S] [...]
 //
 // Fast time (default): ticks back to back; the last line is `aircraft_steps_per_s=<number>`.
 // --real-time: paced by Simulation::run() (Pacer); the last line is
@@ -14,6 +15,8 @@
 // in cpu_percent. docs/performance.md has the measurements and how to reproduce them.
 // --plot FILE.png draws tick compute time (and, with --real-time, lateness) over the run
 // (tick_plot.h); the printed lines are the same with or without it.
+// --soak: a long fast-time run with a stream of random valid commands that checks every
+// aircraft, NaN and RSS instead of timing (soak.h: its lines and the last-line contract).
 
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
@@ -38,6 +41,7 @@
 #include "server/server_config.h"
 #include "server/simulation.h"
 #include "dis_sink.h"
+#include "soak.h"
 #include "tick_plot.h"
 #include "traffic_mix.h"
 
@@ -137,6 +141,14 @@ int main(int argc, char** argv) {
                  "(default, as the server)")
       ->check(CLI::Range(0, 8192));
   app.add_option("--fleet", fleet_dir, "Open-fleet aircraft directory (default config/aircraft)");
+  bool soak = false;
+  double soak_sample_s = 600.0;
+  app.add_flag("--soak", soak,
+               "Soak: random valid commands, every aircraft accounted for, no NaN, RSS sampled "
+               "(fast time); the last line is `soak result=PASS|FAIL ...`");
+  app.add_option("--soak-sample", soak_sample_s,
+                 "Soak: simulated seconds between RSS and accounting samples (default 600)")
+      ->check(CLI::PositiveNumber);
   std::string plot;
   app.add_option("--plot", plot, "Write a PNG of tick time (and lateness, --real-time) over the run");
   CLI11_PARSE(app, argc, argv);
@@ -171,6 +183,14 @@ int main(int argc, char** argv) {
     }
 
     Simulation sim(cfg, types, global);
+    if (soak) {
+      if (real_time) throw tgf::Error("--soak runs in fast time; drop --real-time");
+      const int code = tgf::bench::run_soak(
+          sim, *types, global,
+          {.aircraft = n, .duration_s = duration_s, .sample_s = soak_sample_s, .seed = seed});
+      if (sink) sink->stop();
+      return code;
+    }
     TrafficMix mix(*types, global, seed);
     const auto t_create = Clock::now();
     for (std::size_t i = 0; i < n; ++i) {
