@@ -404,7 +404,9 @@ TEST_F(BadaDirCopy, IncompleteOrBinarySynonymFilesAreRefused) {
   write("SYNONYM.NEW", std::string("CD * A320\0\x01", 11));
   EXPECT_THAT(error(), HasSubstr("SYNONYM.NEW: byte 9 is \\x00: not a BADA text file"));
   const std::string a320 = "CD * A320   AIRBUS              A320-231                 J2M___";
-  write("SYNONYM.NEW", syn + a320 + "\n");
+  const auto at = syn.find(a320);
+  ASSERT_NE(at, std::string::npos);
+  write("SYNONYM.NEW", syn + syn.substr(at, syn.find('\n', at) + 1 - at));  // the line again
   EXPECT_THAT(error(), HasSubstr("field CODE: 'A320' is listed twice (first at line " +
                                  std::to_string(line_of(syn, a320)) + ", for J2M___)"));
   write("SYNONYM.NEW", syn);

@@ -134,7 +134,7 @@ TEST(NavDatabase, DefwptDefinesAndRedefinesAndRejectsBadPositions) {
 TEST(NavDatabase, UserFixesAreCappedAndMovingOneIsAlwaysAllowed) {
   // 121,840 DEFWPT grew the heap by 18 MB with no limit (issue 13).
   NavDatabase db;
-  EXPECT_EQ(db.max_user_fixes(), kDefaultMaxUserFixes);
+  EXPECT_EQ(db.max_user_fixes(), nav::kDefaultMaxUserFixes);
   db.set_max_user_fixes(2);
   db.define_fix("ONE", {deg_to_rad(40), deg_to_rad(-73)});
   db.define_fix("TWO", {deg_to_rad(40), deg_to_rad(-72)});
