@@ -333,8 +333,11 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
                                        vg ? vertical_.vs_mps : targets_.vs_mps};
   const control::LongitudinalOutput lo =
       control::longitudinal_step(model_->gains(), model_->longitudinal_params(), lt, in, dt, lon_);
+  // The take-off/landing bank limits below BADA's H_max,TO (400 ft, the seed's manoeuvre height
+  // of 5.2.2) above the runway (sea level for an aircraft that has none).
+  const bool low = x_.position.h_m - runway_elevation_m_ < g.h_max_to_m;
   const double phi_des = control::lateral_step(
-      model_->lateral_params(), control::bank_limits(g, false), targets_.lateral, x_.psi_rad, lat_);
+      model_->lateral_params(), control::bank_limits(g, low), targets_.lateral, x_.psi_rad, lat_);
 
   dynamics::Controls u;
   u.thrust_N = lo.thrust_N;

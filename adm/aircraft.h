@@ -37,7 +37,8 @@
 /// above the runway) on the climb schedule, thrust limited to 90 % and the flaps retracting
 /// one setting at a time (10.1.2, flap_schedule.h), accelerating to retract them, until clean.
 /// Take-off thrust is BADA's C_th,TO x maximum climb thrust (5.47). The TO/LD bank limits
-/// apply on the ground and in Region 14. Until phase() == airborne the lateral target is the
+/// apply in Region 14 and in flight below H_max,TO (400 ft) above the runway elevation (above
+/// sea level for an aircraft created in flight). Until phase() == airborne the lateral target is the
 /// runway course (a heading set earlier is replaced): the caller engages a route or heading
 /// (set_lateral / RouteGuidance) once the aircraft is airborne.
 /// ILS approach, flare, touchdown and rollout (Regions 9-11): not flown yet; the phase names

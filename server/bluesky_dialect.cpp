@@ -248,6 +248,14 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     return r;
   }
   std::vector<std::string> args(words.begin() + 1, words.end());
+  if (spec->verb == "CRE" && args.size() == 4 && upper(args[3]).starts_with("RW") &&
+      args[2].find('/') == std::string::npos) {  // CRE acid type KJFK RW22R: on the runway
+    std::string rwy = upper(args[3]).substr(2);
+    if (rwy.starts_with("Y")) rwy.erase(0, 1);
+    args[2] = upper(args[2]) + "/" + rwy;
+    args.pop_back();
+  }
+  spec = find_command_form(spec->verb, args.size());  // CRE's position or runway form
   if (spec->verb == "PAUSE" || spec->verb == "OP") {
     args.clear();  // BlueSky's HOLD/OP take no arguments
   } else if (spec->verb == "DEFWPT" && args.size() == 4) {

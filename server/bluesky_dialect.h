@@ -9,6 +9,7 @@
 ///   latitude/longitude in DMS (N52'35'06.44", E004'23'10) -> decimal degrees
 ///   ADDWPT acid lat,lon ...  -> DEFWPT of a generated name, then ADDWPT of that name
 ///   ADDWPT acid LEMD RW18R   -> ADDWPT acid LEMD/18R (airport and runway as two words)
+///   CRE acid type KJFK RW22R -> CRE acid type KJFK/22R (tgf's form: parked on the runway)
 ///   DEFWPT name lat lon type -> the optional type dropped (tgf waypoints have no type)
 ///   WIND lat lon alt dir spd [alt dir spd ...] -> one WIND per layer; an empty altitude is '*'
 ///   HOLD -> PAUSE (tgf's alias); QUIT/EXIT -> end of the script (`quit`)

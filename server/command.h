@@ -46,6 +46,19 @@ struct CreateAircraft {
   double lat_rad = 0.0, lon_rad = 0.0, hdg_rad = 0.0, alt_m = 0.0;
   SpeedTarget speed;
 };
+/// CRE callsign type AIRPORT/RWY: create an aircraft parked at a runway threshold of the nav
+/// data, on the runway course at the runway elevation, ready for TAKEOFF (seed 5.2.2).
+struct CreateOnRunway {
+  std::string callsign;
+  std::string type;
+  std::string runway;  ///< "KJFK/22R"
+};
+/// TAKEOFF / CTO: take-off clearance of an aircraft parked on a runway, optionally with the
+/// initial cleared altitude (default 6,000 ft above the runway, seed 5.2.2).
+struct TakeOff {
+  std::string callsign;
+  std::optional<double> alt_m;
+};
 /// DEL: delete an aircraft (it gets a final, deactivated PDU).
 struct DeleteAircraft {
   std::string callsign;
@@ -164,7 +177,7 @@ struct Quit {};
 
 using Command =
     std::variant<CreateAircraft, DeleteAircraft, QueryPosition, SetHeading, SetAltitude, SetSpeed,
-                 SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint, AddWaypoint, AssignRoute,
+                 CreateOnRunway, TakeOff, SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint, AddWaypoint, AssignRoute,
                  DirectTo, CaptureRoute, InterceptRoute, FlyIls, SetWind, Pause, Resume, SetRate,
                  ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit>;
 

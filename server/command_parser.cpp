@@ -75,6 +75,7 @@ ParseResult parse_command(std::string_view line) {
                       fmt::format("no command '{}' (HELP lists them)", verb)};
   }
   const std::size_t given = words.size() - 1;
+  spec = find_command_form(spec->verb, given);
   const std::size_t lo = spec->min_args(), hi = spec->max_args();
   if (given < lo || given > hi) {
     std::string range = lo == hi         ? fmt::format("{}", lo)

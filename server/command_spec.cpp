@@ -189,6 +189,26 @@ constexpr std::array kTable = {
             "FLnnn) and speed (kt CAS or Mach M0.78). Refused if the callsign exists, the type "
             "is unknown or the altitude or speed is outside the type's envelope.",
     .example = "CRE KLM123 A320 52.3 4.76 90 FL240 280"}),
+  // The second form of CRE (told apart by its argument count, find_command_form).
+  declare<&commands::create_on_runway>({
+    .verb = "CRE", .aliases = {"CREATE"}, .group = "Traffic",
+    .args = {arg<&CreateOnRunway::callsign>("callsign", A::callsign),
+             arg<&CreateOnRunway::type>("type", A::aircraft_type),
+             arg<&CreateOnRunway::runway>("airport/rwy", A::waypoint)},
+    .help = "Create an aircraft parked at the threshold of a runway of the nav data, on the "
+            "runway course at the runway elevation, in the take-off configuration with the gear "
+            "down, ready for TAKEOFF. Refused if the airport or runway is unknown.",
+    .example = "CRE DAL12 B738 KJFK/22R"}),
+  declare<&commands::takeoff>({
+    .verb = "TAKEOFF", .aliases = {"CTO"}, .group = "Traffic",
+    .args = {arg<&TakeOff::callsign>("callsign", A::callsign),
+             arg<&TakeOff::alt_m>("alt", A::altitude, kOptional)},
+    .help = "Take-off clearance of an aircraft parked on a runway: ground roll, rotation, "
+            "initial climb on the runway course to 400 ft, then the climb to the cleared "
+            "altitude (default 6000 ft above the runway) with the flaps retracting. A route or "
+            "heading given before is flown from 400 ft. Refused for an aircraft not parked on a "
+            "runway.",
+    .example = "TAKEOFF DAL12 FL100"}),
   declare<&commands::remove>({
     .verb = "DEL", .aliases = {"DELETE"}, .group = "Traffic",
     .args = {arg<&DeleteAircraft::callsign>("callsign", A::callsign)},
@@ -423,6 +443,18 @@ std::span<const CommandSpec> command_table() {
   return kTable;
 }
 
+const CommandSpec* find_command_form(std::string_view name, std::size_t given) {
+  const CommandSpec* first = nullptr;
+  for (const CommandSpec& c : kTable) {
+    bool named = iequal(c.verb, name);
+    for (std::string_view alias : c.aliases) named = named || iequal(alias, name);
+    if (!named) continue;
+    if (given >= c.min_args() && given <= c.max_args()) return &c;
+    if (!first) first = &c;
+  }
+  return first;
+}
+
 const CommandSpec* find_command(std::string_view name) {
   for (const CommandSpec& c : kTable) {
     if (iequal(c.verb, name)) return &c;
@@ -446,6 +478,7 @@ Reply help_reply(std::string_view verb) {
     std::vector<std::string_view> verbs;
     nlohmann::json list = nlohmann::json::array();
     for (const CommandSpec& c : kTable) {
+      if (!verbs.empty() && verbs.back() == c.verb) continue;  // another form of the verb
       verbs.push_back(c.verb);
       list.push_back(c.verb);
     }
@@ -458,7 +491,10 @@ Reply help_reply(std::string_view verb) {
   }
   const std::string aliases =
       c->aliases.empty() ? std::string{} : fmt::format(" (aliases {})", join(c->aliases, ", "));
-  const std::string text = fmt::format("{}{} -- {}", c->usage(), aliases, c->help);
+  std::string text = fmt::format("{}{} -- {}", c->usage(), aliases, c->help);
+  for (const CommandSpec& other : kTable)  // a verb's other forms (CRE on a runway)
+    if (&other != c && other.verb == c->verb)
+      text += fmt::format(" | {} -- {}", other.usage(), other.help);
   return Reply::success(text,
                         {{"verb", c->verb},
                          {"aliases", std::vector<std::string_view>(c->aliases.begin(),
@@ -487,8 +523,13 @@ std::string commands_markdown() {
       "nothing queued), `NOT_ALLOWED`, `UNKNOWN_CALLSIGN`, `UNKNOWN_TYPE`, `UNKNOWN_WAYPOINT`, "
       "`DUPLICATE`, `REJECTED` (well formed but impossible), `INTERNAL`. "
       "A command answered with ERR changed nothing.\n";
-  std::string_view group;
+  std::string_view group, verb;
   for (const CommandSpec& c : kTable) {
+    if (c.verb == verb) {  // another form of the verb above
+      md += fmt::format("\nor `{}`\n\n{}\n\nExample: `{}`\n", c.usage(), c.help, c.example);
+      continue;
+    }
+    verb = c.verb;
     if (c.group != group) {
       group = c.group;
       md += fmt::format("\n## {}\n", group);

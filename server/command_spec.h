@@ -92,8 +92,12 @@ struct CommandSpec {
 /// Every command, in documentation order.
 std::span<const CommandSpec> command_table();
 
-/// The command called `name` (canonical or alias, any case), or nullptr.
+/// The command called `name` (canonical or alias, any case; its first form), or nullptr.
 const CommandSpec* find_command(std::string_view name);
+
+/// The form of a verb that takes `given` arguments (CRE: 7 for a position, 3 for a runway); the
+/// first form when none fits (its usage goes in the ARG_COUNT reply), nullptr for no such verb.
+const CommandSpec* find_command_form(std::string_view name, std::size_t given);
 
 /// The table entry of a command's verb.
 const CommandSpec& spec_of(const Command& command);

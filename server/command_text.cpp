@@ -37,6 +37,14 @@ struct Writer {
     return fmt::format("CRE {} {} {} {} {} {} {}", c.callsign, c.type, deg(c.lat_rad),
                        deg(c.lon_rad), deg(c.hdg_rad), ft(c.alt_m), speed(c.speed));
   }
+  std::string operator()(const CreateOnRunway& c) const {
+    return fmt::format("CRE {} {} {}", c.callsign, c.type, c.runway);
+  }
+  std::string operator()(const TakeOff& c) const {
+    std::string s = fmt::format("TAKEOFF {}", c.callsign);
+    if (c.alt_m) s += fmt::format(" {}", ft(*c.alt_m));
+    return s;
+  }
   std::string operator()(const DeleteAircraft& c) const {
     return fmt::format("DEL {}", c.callsign);
   }

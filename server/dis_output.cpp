@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "adm/dynamics/derived_state.h"
@@ -43,13 +44,17 @@ dis::EntityFrame frame_of(const Flight& f, const dynamics::Environment& env,
       Eigen::Vector3d(-std::sin(d.track_rad) * across, std::cos(d.track_rad) * across, 0.0);
   // Pitch for display: the flight path plus the angle of attack (seed 2.57, digest ch2 4.2),
   // resolved through the bank; the 4-DOF model itself has theta = gamma.
-  const double alpha = (u.cl - type.cl0_display) / type.cla_display;
+  double alpha = (u.cl - type.cl0_display) / type.cla_display;
+  // On the runway the fuselage is on its wheels: level in the roll (C_L = 0 would show the
+  // zero-lift attitude, nose down), nose up from the rotation on.
+  if (ac.on_ground()) alpha = std::max(0.0, alpha);
   frame.attitude = {x.psi_rad, x.gamma_rad + alpha * std::cos(x.phi_rad), x.phi_rad};
   // Body rates of a coordinated turn: yaw rate resolved through the bank, plus the roll rate.
   frame.w_body_radps = k * Eigen::Vector3d(x.p_radps, d.turn_rate_radps * std::sin(x.phi_rad),
                                            d.turn_rate_radps * std::cos(x.phi_rad));
   frame.appearance.frozen = ctx.frozen;
-  frame.appearance.landing_gear_extended = u.gear_down;
+  frame.appearance.landing_gear_extended = u.gear_down;  // the gear flown in the last step
+  frame.appearance.weight_on_wheels = ac.on_ground();
   // Airline practice: landing lights on below 10,000 ft ([PROPOSED]; no seed rule).
   frame.appearance.landing_lights = x.position.h_m < units::ft_to_m(kLandingLightsBelow_ft);
   frame.pressure_alt_m = x.position.h_m;

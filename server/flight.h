@@ -6,6 +6,7 @@
 /// worker thread touches only its own flights (step, DIS update), so a Flight needs no lock.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "adm/aircraft.h"
@@ -24,6 +25,26 @@ struct Flight {
         guidance(nav, callsign, model.dt_s()),
         dis(dis_settings, entity_number_, entity_type, callsign),
         entity_number(entity_number_) {}
+  /// Parked at a runway threshold (CRE callsign type AIRPORT/RWY), waiting for TAKEOFF.
+  Flight(std::string callsign_, const AircraftModel& model, const RunwayPosition& rwy,
+         std::string runway_key, double mass_kg, const dynamics::Environment& env,
+         const dis::DisSettings& dis_settings, std::uint16_t entity_number_,
+         const dis::EntityType& entity_type, const guidance::NavConfig& nav)
+      : callsign(std::move(callsign_)),
+        aircraft(model, rwy, mass_kg, env),
+        guidance(nav, callsign, model.dt_s()),
+        dis(dis_settings, entity_number_, entity_type, callsign),
+        entity_number(entity_number_),
+        runway(std::move(runway_key)) {}
+
+  /// Between ticks, after Aircraft::step(): a heading given before the take-off is engaged once
+  /// the aircraft is airborne (the adm contract, aircraft.h), unless a route took over since.
+  void engage_after_takeoff() noexcept {
+    if (!heading_after_takeoff || aircraft.phase() != FlightPhase::airborne) return;
+    if (guidance.manager().mode() == guidance::GuidanceMode::heading_hold)
+      aircraft.set_lateral(*heading_after_takeoff);  // finite: checked by command_heading
+    heading_after_takeoff.reset();
+  }
 
   std::string callsign;
   Aircraft aircraft;
@@ -33,6 +54,9 @@ struct Flight {
   dis::Transponder transponder;
   double ident_until_s = -1.0;  ///< simulation time at which the IDENT (SPI) pulse ends
   std::uint64_t non_finite_steps = 0;
+  std::string runway;  ///< "KJFK/22R" for an aircraft created on a runway, else empty
+  /// A heading commanded before the aircraft was airborne (HDG while parked or climbing out).
+  std::optional<control::LateralCommand> heading_after_takeoff;
 };
 
 }  // namespace tgf::server

@@ -91,7 +91,8 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
     if (const Field acs = root["aircraft"]) {
       for (const Field& a : acs.items()) {
         a.allow_keys({"callsign", "type", "lat", "lon", "heading_deg", "alt", "speed", "squawk",
-                      "route", "cleared_alt", "cleared_speed", "time", "navigation"});
+                      "route", "cleared_alt", "cleared_speed", "time", "navigation", "runway",
+                      "takeoff", "heading_after_takeoff"});
         const double t = a["time"] ? time_of(a["time"]) : 0.0;
         const std::string cs = a["callsign"].text();
         if (a["navigation"]) {
@@ -102,8 +103,16 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
           s.nav_overrides[key] = nav;
         }
         std::string cre = "CRE " + cs;
-        for (auto key : {"type", "lat", "lon", "heading_deg", "alt", "speed"})
-          cre += " " + a[key].text();  // in this order, so the first missing one is named
+        if (const Field rwy = a["runway"]) {  // parked on the runway, instead of a position
+          for (auto key : {"lat", "lon", "heading_deg", "alt", "speed"})
+            if (a[key]) a[key].fail("not with 'runway' (the aircraft is parked on the runway)");
+          cre += " " + a["type"].text() + " " + rwy.text();
+        } else {
+          for (auto key : {"takeoff", "heading_after_takeoff"})
+            if (a[key]) a[key].fail("only for an aircraft created on a 'runway'");
+          for (auto key : {"type", "lat", "lon", "heading_deg", "alt", "speed"})
+            cre += " " + a[key].text();  // in this order, so the first missing one is named
+        }
         add(t, a, cre);
         if (a["squawk"]) add(t, a["squawk"], "SQUAWK " + cs + " " + a["squawk"].text());
         if (const Field r = a["route"]) {
@@ -116,6 +125,14 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
         if (a["cleared_alt"]) add(t, a["cleared_alt"], "ALT " + cs + " " + a["cleared_alt"].text());
         if (a["cleared_speed"])
           add(t, a["cleared_speed"], "SPD " + cs + " " + a["cleared_speed"].text());
+        if (a["heading_after_takeoff"])
+          add(t, a["heading_after_takeoff"], "HDG " + cs + " " + a["heading_after_takeoff"].text());
+        // The take-off clearance at its own scenario time (not before the creation).
+        if (const Field to = a["takeoff"]) {
+          const double t_to = time_of(to);
+          if (t_to < t) to.fail("the take-off time is before the aircraft's 'time'");
+          add(t_to, to, "TAKEOFF " + cs);
+        }
       }
     }
 

@@ -2,7 +2,8 @@
 /// Scenario: what a run starts with and what happens when. Two forms:
 ///  - YAML (`.yaml`/`.yml`): name, environment (ISA offset, wind layers), waypoints, aircraft
 ///    (callsign, type, position, altitude, speed, heading, squawk, route, cleared altitude and
-///    speed) and timed commands; format in config/scenarios/README.md.
+///    speed; or a `runway` to park on, a `takeoff` time and a `heading_after_takeoff`) and timed
+///    commands; format in config/scenarios/README.md.
 ///  - BlueSky's command script (`.scn`): lines `HH:MM:SS.ss>COMMAND` (scenario_script.h).
 /// Both become the same thing: environment + a time-sorted list of commands in the control
 /// language. YAML aircraft are written as the CRE/SQUAWK/ROUTE/ALT/SPD lines a pilot would

@@ -131,6 +131,7 @@ void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned wo
         ++f.non_finite_steps;
         ++tallies_[worker].non_finite;
       }
+      f.engage_after_takeoff();
     }
     dis_.encode(worker, f, env, tick_frame_, tick_dis_time_s_, tick_past_hour_s_);
   }

@@ -8,27 +8,10 @@
 #include "core/units.h"
 
 namespace tgf::server {
-namespace {
-const char* config_name(perf::Config c) {
-  switch (c) {
-    case perf::Config::clean:
-      return "CR";
-    case perf::Config::initial_climb:
-      return "IC";
-    case perf::Config::takeoff:
-      return "TO";
-    case perf::Config::approach:
-      return "AP";
-    case perf::Config::landing:
-      return "LD";
-  }
-  return "?";
-}
-}  // namespace
 
 const char* TraceWriter::header() {
   return "time_s,callsign,type,lat_deg,lon_deg,alt_ft,cas_kt,tas_kt,mach,vs_fpm,heading_deg,"
-         "track_deg,bank_deg,gs_kt,mass_kg,thrust_n,cl,config,region";
+         "track_deg,bank_deg,gs_kt,mass_kg,thrust_n,cl,config,region,gear,on_ground,phase";
 }
 
 TraceWriter::TraceWriter(const std::string& path) : path_(path) {
@@ -50,12 +33,14 @@ void TraceWriter::write(double time_s, const Flight& f, const dynamics::Environm
   const auto d = dynamics::derive(ac.model().type(), env, u, x);
   std::fprintf(
       file_,
-      "%.2f,%s,%s,%.7f,%.7f,%.1f,%.2f,%.2f,%.4f,%.0f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%.4f,%s,%s\n",
+      "%.2f,%s,%s,%.7f,%.7f,%.1f,%.2f,%.2f,%.4f,%.0f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%.4f,%s,%s,%s,%d,"
+      "%s\n",
       time_s, f.callsign.c_str(), ac.model().type().code.c_str(), rad_to_deg(x.position.lat_rad),
       rad_to_deg(x.position.lon_rad), m_to_ft(x.position.h_m), mps_to_kt(d.cas_mps),
       mps_to_kt(x.tas_mps), d.mach, mps_to_fpm(d.vertical_speed_mps), rad_to_deg(x.psi_rad),
       rad_to_deg(d.track_rad), rad_to_deg(x.phi_rad), mps_to_kt(d.ground_speed_mps), x.mass_kg,
-      r.thrust_N, r.cl, config_name(u.config), control::region_name(r.region));
+      r.thrust_N, r.cl, perf::bada_code(u.config), control::region_name(r.region),
+      u.gear_down ? "down" : "up", ac.on_ground() ? 1 : 0, to_string(ac.phase()));
 }
 
 void TraceWriter::flush() {

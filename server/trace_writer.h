@@ -3,7 +3,12 @@
 ///
 /// Columns (a contract other tools read; extend at the end, never rename):
 ///   time_s, callsign, type, lat_deg, lon_deg, alt_ft, cas_kt, tas_kt, mach, vs_fpm,
-///   heading_deg, track_deg, bank_deg, gs_kt, mass_kg, thrust_n, cl, config, region
+///   heading_deg, track_deg, bank_deg, gs_kt, mass_kg, thrust_n, cl, config, region, gear,
+///   on_ground, phase
+/// config is the BADA configuration flown in the last step (CR, IC, TO, AP, LD), gear the gear
+/// flown (up/down), on_ground 1 on the runway (parked, take-off roll, rotation, rollout), phase
+/// the adm FlightPhase (parked, takeoff_roll, rotation, initial_climb, airborne, approach, flare,
+/// rollout).
 /// Aviation units as a person reads a trace; headings and tracks true. Written on the
 /// simulation thread at the trace interval (not per tick), buffered, flushed at each interval.
 

@@ -47,6 +47,11 @@ inline constexpr int kConfigCount = 5;
 inline constexpr int index(Config c) {
   return static_cast<int>(c);
 }
+/// BADA's two-letter name of a configuration ("CR", "IC", "TO", "AP", "LD"): trace, POS.
+inline constexpr const char* bada_code(Config c) {
+  constexpr const char* kCodes[kConfigCount] = {"CR", "IC", "TO", "AP", "LD"};
+  return kCodes[index(c)];
+}
 
 /// Drag polar and stall speed of one configuration.
 struct ConfigAero {

@@ -32,11 +32,17 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
   if (!f) return error;
   f->aircraft.command_heading(c.hdg_rad, turn_of(c.turn));
   f->guidance.manager().hold_heading(c.hdg_rad, turn_of(c.turn));  // leaves the route
-  char b[64];
-  std::snprintf(b, sizeof b, "%s heading %03.0f%s", c.callsign.c_str(), rad_to_deg(c.hdg_rad),
+  // Before 400 ft the aircraft holds the runway course (aircraft.h): fly the heading after that.
+  const FlightPhase p = f->aircraft.phase();
+  const bool departing = p == FlightPhase::parked || p == FlightPhase::takeoff_roll ||
+                         p == FlightPhase::rotation || p == FlightPhase::initial_climb;
+  if (departing) f->heading_after_takeoff = f->aircraft.targets().lateral;
+  char b[96];
+  std::snprintf(b, sizeof b, "%s heading %03.0f%s%s", c.callsign.c_str(), rad_to_deg(c.hdg_rad),
                 c.turn == TurnDirection::left    ? " left"
                 : c.turn == TurnDirection::right ? " right"
-                                                 : "");
+                                                 : "",
+                departing ? " after take-off (from 400 ft)" : "");
   return Reply::success(b);
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "adm/atmosphere.h"
+#include "adm/control/flap_schedule.h"
 #include "adm/performance/performance.h"
 #include "core/units.h"
 #include "dis/timestamp.h"
@@ -49,12 +50,17 @@ std::optional<std::string> speed_outside_envelope(const perf::AircraftType& t,
                                                   double h_m, double mass_kg, double dT_K) {
   const auto c = atmosphere::conditions(h_m, dT_K);
   const double cas = s.is_mach() ? atmosphere::mach_to_cas(s.value, c) : s.value;
-  const double vmin = perf::min_speed_cas_mps(t, g, perf::Config::clean, mass_kg, h_m, dT_K);
+  // The lowest speed of the configurations the aircraft may select (seed 10.1; the same
+  // function as Aircraft::min_command_cas_mps()): flaps come out for a slower command.
+  const double vmin = control::min_selectable_speed_cas_mps(t, g, mass_kg, h_m, dT_K);
   const double vmax = perf::max_speed_cas_mps(t, h_m, dT_K);
-  if (cas < vmin || cas > vmax * (1.0 + 1e-9)) {
-    return fmt_speed(s) + " is outside the " + t.code + " envelope at " + fmt_alt(h_m) + " (" +
-           fmt_kt(vmin) + " .. " + fmt_kt(vmax) + " CAS)";
-  }
+  if (cas < vmin)
+    return fmt_speed(s) + " is outside the " + t.code + " envelope at " + fmt_alt(h_m) +
+           ": below V_min,LD " + fmt_kt(vmin) +
+           " CAS, the landing-configuration minimum speed (1.3 V_stall,LD at this mass)";
+  if (cas > vmax * (1.0 + 1e-9))
+    return fmt_speed(s) + " is outside the " + t.code + " envelope at " + fmt_alt(h_m) +
+           ": above V_MO/M_MO " + fmt_kt(vmax) + " CAS";
   return std::nullopt;
 }
 

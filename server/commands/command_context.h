@@ -45,8 +45,9 @@ std::string fmt_alt(double h_m);
 std::string fmt_kt(double v_mps);
 std::string fmt_speed(const SpeedTarget& s);
 
-/// Why a speed is outside [V_min(clean, mass), V_MO/M_MO] of a type at altitude h (the checks
-/// of CRE and SPD), or nullopt when it is inside.
+/// Why a speed is outside [V_min,LD, V_MO/M_MO] of a type at altitude h (the checks of CRE and
+/// SPD; V_min,LD is the minimum of the configuration the aircraft may select,
+/// control::min_selectable_speed_cas_mps), or nullopt when it is inside.
 std::optional<std::string> speed_outside_envelope(const perf::AircraftType& t,
                                                   const perf::GlobalParams& g, const SpeedTarget& s,
                                                   double h_m, double mass_kg, double dT_K);

@@ -7,11 +7,34 @@
 #include "adm/performance/performance.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "adm/control/terminal_constants.h"
 #include "adm/guidance/localizer.h"
+#include "adm/navigation/nav_database.h"
 
 namespace tgf::server::commands {
 namespace {
 using namespace units;
+
+/// What every new flight gets: its navigation choice, the transponder's flight id and a Mode S
+/// address; then it joins the traffic. Returns its entity number.
+std::uint16_t add_flight(std::unique_ptr<Flight> flight, SimulationContext& ctx) {
+  flight->transponder.set_flight_id(flight->callsign);
+  // A Mode S address per flight: deterministic from the seed and the entity number (tgf has
+  // no registry of real 24-bit addresses; [PROPOSED] one visible rule).
+  flight->transponder.mode_s_address = static_cast<std::uint32_t>(
+      (ctx.seed * 2654435761u + flight->entity_number * 40503u) & 0xFFFFFFu);
+  return ctx.traffic.add(std::move(flight)).entity_number;
+}
+
+guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx) {
+  guidance::NavConfig nav;
+  nav.scenario_seed = ctx.seed;
+  const NavChoice& choice = ctx.airspace.nav_for(callsign);
+  nav.source = choice.source;
+  nav.fte = choice.fte;
+  nav.ils_error = choice.ils_error;
+  return nav;
+}
 
 }  // namespace
 
@@ -42,28 +65,93 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   std::uint16_t entity = 0;
   try {
     const AircraftModel& model = traffic.model_for(*type);
-    guidance::NavConfig nav;
-    nav.scenario_seed = ctx.seed;
-    const NavChoice& choice = ctx.airspace.nav_for(c.callsign);
-    nav.source = choice.source;
-    nav.fte = choice.fte;
-    nav.ils_error = choice.ils_error;
-    auto flight =
-        std::make_unique<Flight>(c.callsign, model, x, env, ctx.dis_settings,
-                                 traffic.next_entity_number(), ctx.dis.entity_type(*type), nav);
+    auto flight = std::make_unique<Flight>(c.callsign, model, x, env, ctx.dis_settings,
+                                           traffic.next_entity_number(),
+                                           ctx.dis.entity_type(*type), nav_for(c.callsign, ctx));
     if (c.speed.is_mach()) flight->aircraft.command_speed_mach(c.speed.value);
-    flight->transponder.set_flight_id(c.callsign);
-    // A Mode S address per flight: deterministic from the seed and the entity number (tgf has
-    // no registry of real 24-bit addresses; [PROPOSED] one visible rule).
-    flight->transponder.mode_s_address = static_cast<std::uint32_t>(
-        (ctx.seed * 2654435761u + flight->entity_number * 40503u) & 0xFFFFFFu);
-    entity = traffic.add(std::move(flight)).entity_number;
+    entity = add_flight(std::move(flight), ctx);
   } catch (const Error& e) {
     return Reply::error(ErrorCode::rejected, e.what());
   }
   return Reply::success(
       c.callsign + " created: " + type->code + " at " + fmt_alt(c.alt_m) + " " + fmt_speed(c.speed),
       {{"callsign", c.callsign}, {"type", type->code}, {"entity", entity}});
+}
+
+Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
+  Traffic& traffic = ctx.traffic;
+  const auto& env = ctx.airspace.env;
+  if (traffic.find(c.callsign))
+    return Reply::error(ErrorCode::duplicate, c.callsign + " is already flying");
+  const perf::AircraftType* type = traffic.types().find(c.type);
+  if (!type) return Reply::error(ErrorCode::unknown_type, "no aircraft type '" + c.type + "'");
+  const auto slash = c.runway.find('/');
+  if (slash == std::string::npos)
+    return Reply::error(ErrorCode::unknown_waypoint,
+                        c.runway + " is not AIRPORT/RWY (e.g. KJFK/22R)");
+  const std::string airport = c.runway.substr(0, slash), rwy = c.runway.substr(slash + 1);
+  const nav::Airport* a = ctx.airspace.navdb.airport(airport);
+  if (!a) return Reply::error(ErrorCode::unknown_waypoint, "no airport " + airport + " in the nav data");
+  const nav::Runway* r = a->runway(rwy);
+  if (!r) {
+    std::string known;
+    for (const auto& k : a->runways) known += " " + k.id;
+    return Reply::error(ErrorCode::unknown_waypoint,
+                        airport + " has no runway " + rwy + " (runways:" + known + ")");
+  }
+  if (traffic.full())
+    return Reply::error(ErrorCode::rejected, "the DIS site/application is full (65533 entities)");
+  const RunwayPosition at{r->threshold.lat_rad, r->threshold.lon_rad, r->elev_m,
+                          r->true_course_rad};
+  const double mass = type->m_ref_kg;
+  std::uint16_t entity = 0;
+  try {
+    const AircraftModel& model = traffic.model_for(*type);
+    entity = add_flight(std::make_unique<Flight>(c.callsign, model, at, a->id + "/" + r->id, mass,
+                                                 env, ctx.dis_settings,
+                                                 traffic.next_entity_number(),
+                                                 ctx.dis.entity_type(*type),
+                                                 nav_for(c.callsign, ctx)),
+                        ctx);
+  } catch (const Error& e) {
+    return Reply::error(ErrorCode::rejected, e.what());
+  }
+  char b[160];
+  std::snprintf(b, sizeof b, "%s created: %s on runway %s/%s at %.0f ft, course %03.0f, parked",
+                c.callsign.c_str(), type->code.c_str(), a->id.c_str(), r->id.c_str(),
+                m_to_ft(r->elev_m), rad_to_deg(r->true_course_rad));
+  return Reply::success(b, {{"callsign", c.callsign},
+                            {"type", type->code},
+                            {"entity", entity},
+                            {"runway", a->id + "/" + r->id}});
+}
+
+Reply takeoff(const TakeOff& c, SimulationContext& ctx) {
+  Reply error;
+  Flight* f = find_flight(ctx, c.callsign, error);
+  if (!f) return error;
+  Aircraft& ac = f->aircraft;
+  if (ac.phase() != FlightPhase::parked)
+    return Reply::error(ErrorCode::rejected,
+                        c.callsign + " is not parked on a runway (phase " +
+                            to_string(ac.phase()) +
+                            "): TAKEOFF clears an aircraft created with CRE callsign type "
+                            "AIRPORT/RWY");
+  if (c.alt_m) {
+    const auto& t = ac.model().type();
+    const double ceiling = perf::max_altitude_m(t, ac.state().mass_kg, ctx.airspace.env.dT_K);
+    if (*c.alt_m > ceiling)
+      return Reply::error(ErrorCode::rejected, fmt_alt(*c.alt_m) + " is above the " + t.code +
+                                                   " ceiling of " + fmt_alt(ceiling));
+  }
+  ac.command_takeoff(c.alt_m);  // a tgf::Error (altitude not above 400 ft AGL) is REJECTED
+  const double cleared =
+      c.alt_m.value_or(ac.runway_elevation_m() + control::terminal::kDefaultClearedHeight_m);
+  char b[200];
+  std::snprintf(b, sizeof b, "%s cleared for take-off%s%s, climb to %s, V_R %.0f kt",
+                c.callsign.c_str(), f->runway.empty() ? "" : " runway ", f->runway.c_str(),
+                fmt_alt(cleared).c_str(), mps_to_kt(ac.rotation_speed_cas_mps()));
+  return Reply::success(b);
 }
 
 Reply remove(const DeleteAircraft& c, SimulationContext& ctx) {
@@ -83,16 +171,18 @@ Reply position(const QueryPosition& c, SimulationContext& ctx) {
   const auto& x = ac.state();
   const auto& r = ac.last_step();
   const auto d = dynamics::derive(ac.model().type(), ctx.airspace.env, ac.last_controls(), x);
-  char b[320];
+  char b[400];
   std::snprintf(
       b, sizeof b,
       "%s %s lat %.6f lon %.6f alt %.0f ft cas %.1f kt tas %.1f kt M%.3f hdg %.1f trk %.1f "
-      "gs %.1f kt vs %.0f fpm bank %.1f sel_alt %.0f ft squawk %04o region %s",
+      "gs %.1f kt vs %.0f fpm bank %.1f sel_alt %.0f ft squawk %04o region %s phase %s "
+      "config %s gear %s",
       f->callsign.c_str(), ac.model().type().code.c_str(), rad_to_deg(x.position.lat_rad),
       rad_to_deg(x.position.lon_rad), m_to_ft(x.position.h_m), mps_to_kt(d.cas_mps),
       mps_to_kt(x.tas_mps), d.mach, rad_to_deg(x.psi_rad), rad_to_deg(d.track_rad),
       mps_to_kt(d.ground_speed_mps), mps_to_fpm(d.vertical_speed_mps), rad_to_deg(x.phi_rad),
-      m_to_ft(ac.targets().h_m), f->transponder.mode3a, control::region_name(r.region));
+      m_to_ft(ac.targets().h_m), f->transponder.mode3a, control::region_name(r.region),
+      to_string(ac.phase()), perf::bada_code(r.config), r.gear_down ? "down" : "up");
   const auto g = f->guidance.manager().status();
   std::string text = b;
   text += std::string(" nav ") + guidance::to_string(g.mode);
@@ -121,6 +211,11 @@ Reply position(const QueryPosition& c, SimulationContext& ctx) {
                       {"selected_alt_ft", m_to_ft(ac.targets().h_m)},
                       {"squawk", f->transponder.mode3a},
                       {"region", control::region_name(r.region)},
+                      {"phase", to_string(ac.phase())},
+                      {"config", perf::bada_code(r.config)},
+                      {"gear", r.gear_down ? "down" : "up"},
+                      {"on_ground", ac.on_ground()},
+                      {"runway", f->runway},
                       {"nav_mode", guidance::to_string(g.mode)},
                       {"active_fix", std::string(g.fix_id)},
                       {"cross_track_nm", m_to_nm(g.cross_track_m)},

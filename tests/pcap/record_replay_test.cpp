@@ -92,7 +92,7 @@ TEST(RecordReplay, MonitorRecordsAServerRunThatTsharkAndReplayRead) {
   ASSERT_EQ(port, dis_port);
   const Seen rec = drain(mon);  // the monitor stops after 6 s
   EXPECT_EQ(::pclose(mon), 0);
-  ASSERT_EQ(rec.last.size(), 12u) << "the default scenario's dozen aircraft";
+  ASSERT_EQ(rec.last.size(), 17u) << "the default scenario's seventeen aircraft";
   const auto recorded = rec.summary.at("recorded").get<std::uint64_t>();
   EXPECT_EQ(recorded, rec.summary.at("pdus").get<std::uint64_t>())  // one PDU per datagram
       << rec.summary.dump();

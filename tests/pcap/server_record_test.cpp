@@ -1,7 +1,7 @@
 // tgf-server --record: a fast-time run of the default scenario writes every datagram it sends
 // into a pcap that our reader and tshark (an independent decoder) read back: every record a
 // UDP datagram from the server to the DIS destination, decoded as Entity State or IFF, the
-// dozen aircraft's markings all there. 127.0.0.1 only.
+// seventeen aircraft's markings all there. 127.0.0.1 only.
 
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ TEST(ServerRecord, EveryDatagramSentIsInThePcapAndTsharkDecodesIt) {
     EXPECT_EQ(r.src.address, 0x7F000001u);
     EXPECT_NE(r.src.port, 0);
   }
-  ASSERT_GT(records, 12u * 3u) << "at least the deactivation copies of the dozen aircraft";
+  ASSERT_GT(records, 17u * 3u) << "at least the deactivation copies of the seventeen aircraft";
 
   if (!test::have_program("tshark")) {
     ADD_FAILURE() << "tshark not installed (tools/setup installs it)";
@@ -76,7 +76,7 @@ TEST(ServerRecord, EveryDatagramSentIsInThePcapAndTsharkDecodesIt) {
     if (f.size() > 2 && f[0] == "1") markings.insert(f[2]);
   }
   EXPECT_EQ(frames, records);
-  EXPECT_EQ(markings.size(), 12u) << "the default scenario's dozen aircraft";
+  EXPECT_EQ(markings.size(), 17u) << "the default scenario's seventeen aircraft";
 }
 
 TEST(ServerRecord, AnUnwritableRecordPathIsRefusedAtStartUp) {

@@ -67,10 +67,10 @@ TEST(ScopeBrowser, ShowsEveryAircraftAndTurnsOneFromItsCommandLine) {
   itest::ControlClient ctl(control);
   ASSERT_TRUE(ctl.connected());
   const std::string list = ctl.request("LIST");
-  ASSERT_EQ(list.rfind("OK 12 aircraft", 0), 0u) << list;
+  ASSERT_EQ(list.rfind("OK 17 aircraft", 0), 0u) << list;
   std::vector<std::string> callsigns;
   {
-    std::istringstream in(list.substr(std::string("OK 12 aircraft").size()));
+    std::istringstream in(list.substr(std::string("OK 17 aircraft").size()));
     for (std::string c; in >> c;) callsigns.push_back(c);
   }
   ASSERT_EQ(callsigns.size(), 12u);

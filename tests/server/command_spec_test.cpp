@@ -62,6 +62,15 @@ TEST(CommandSpec, NamesAndAliasesAreUniqueAndUpperCase) {
   for (const CommandSpec& c : command_table()) {
     std::vector<std::string_view> names(c.aliases.begin(), c.aliases.end());
     names.push_back(c.verb);
+    // A verb's other forms (CRE on a runway) repeat its names; they differ in argument count.
+    const CommandSpec* first = find_command(c.verb);
+    if (first != &c) {
+      ASSERT_NE(first, nullptr);
+      EXPECT_TRUE(c.max_args() < first->min_args() || c.min_args() > first->max_args())
+          << c.usage() << " overlaps " << first->usage();
+      EXPECT_EQ(find_command_form(c.verb, c.min_args()), &c);
+      continue;
+    }
     for (std::string_view n : names) {
       EXPECT_TRUE(seen.insert(std::string(n)).second) << "duplicate name " << n;
       for (char ch : n) EXPECT_FALSE(ch >= 'a' && ch <= 'z') << n;
@@ -97,7 +106,8 @@ TEST(CommandSpec, EveryUsageLineParsesToTheDeclaredArguments) {
 TEST(CommandSpec, EveryExampleParsesToItsOwnVerb) {
   for (const CommandSpec& c : command_table()) {
     SCOPED_TRACE(std::string(c.example));
-    EXPECT_EQ(find_command(words(c.example).at(0)), &c);
+    const auto w = words(c.example);
+    EXPECT_EQ(find_command_form(w.at(0), w.size() - 1), &c);
     const ParseResult r = parse_command(c.example);
     EXPECT_TRUE(std::holds_alternative<Command>(r))
         << (std::holds_alternative<ParseError>(r) ? std::get<ParseError>(r).message : "");

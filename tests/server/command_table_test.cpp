@@ -37,6 +37,7 @@ std::unique_ptr<Simulation> prepared_for(const CommandSpec& spec) {
     setup.push_back("CRE KLM123 A320 52.3 4.76 90 FL240 280");
     setup.push_back("ROUTE KLM123 SPY EEL TOPPA");
   }
+  if (spec.verb == "TAKEOFF") setup.push_back("CRE DAL12 B738 KJFK/22R");  // parked on a runway
   for (const auto& line : setup) {
     const Reply r = sim->apply(parsed(line));
     EXPECT_TRUE(r.ok) << line << ": " << r.message;

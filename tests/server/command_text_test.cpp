@@ -40,7 +40,9 @@ TEST(CommandText, EveryExampleRoundTrips) {
   for (const CommandSpec& c : command_table()) {
     const std::string once = to_text(parsed(c.example));
     EXPECT_EQ(to_text(parsed(once)), once) << c.example;
-    EXPECT_EQ(find_command(once.substr(0, once.find_first_of(" ,"))), &c) << once;
+    const ParseResult again = parse_command(once);  // the verb's form (CRE: position or runway)
+    ASSERT_TRUE(std::holds_alternative<Command>(again)) << once;
+    EXPECT_EQ(&spec_of(std::get<Command>(again)), &c) << once;
   }
 }
 

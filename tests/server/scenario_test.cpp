@@ -22,11 +22,51 @@ TEST(Scenario, ShippedDefaultScenarioParses) {
   const auto s =
       server::load_scenario_file(std::string(TGF_SOURCE_DIR) + "/config/scenarios/default.yaml");
   EXPECT_EQ(s.name, "default-kjfk");
-  int creates = 0;
-  for (const auto& e : s.entries)
-    creates += std::holds_alternative<server::CreateAircraft>(e.command);
-  EXPECT_EQ(creates, 12);
+  int creates = 0, on_runway = 0, takeoffs = 0;
+  for (const auto& e : s.entries) {
+    creates += std::holds_alternative<server::CreateAircraft>(e.command) ||
+               std::holds_alternative<server::CreateOnRunway>(e.command);
+    on_runway += std::holds_alternative<server::CreateOnRunway>(e.command);
+    // The departures take off in the first minutes (a new user sees them on the scope).
+    if (std::holds_alternative<server::TakeOff>(e.command)) {
+      ++takeoffs;
+      EXPECT_LE(e.time_s, 120.0);
+    }
+  }
+  EXPECT_EQ(creates, 17);
+  EXPECT_EQ(on_runway, 3);
+  EXPECT_EQ(takeoffs, 3);
   EXPECT_EQ(s.winds.size(), 3u);
+}
+
+TEST(Scenario, YamlRunwayAircraftParkAndTakeOffAtTheirTime) {
+  const auto s = server::parse_yaml_scenario(R"(
+aircraft:
+  - {callsign: DAL12, type: B738, runway: KJFK/22R, time: 10, takeoff: "00:01:00",
+     cleared_alt: 8000, heading_after_takeoff: 180}
+)",
+                                             "t.yaml");
+  ASSERT_EQ(s.entries.size(), 4u);
+  const auto* cre = std::get_if<server::CreateOnRunway>(&s.entries[0].command);
+  ASSERT_NE(cre, nullptr);
+  EXPECT_EQ(cre->runway, "KJFK/22R");
+  EXPECT_EQ(s.entries[0].time_s, 10.0);
+  EXPECT_TRUE(std::holds_alternative<server::SetAltitude>(s.entries[1].command));
+  EXPECT_TRUE(std::holds_alternative<server::SetHeading>(s.entries[2].command));
+  EXPECT_TRUE(std::holds_alternative<server::TakeOff>(s.entries[3].command));
+  EXPECT_EQ(s.entries[3].time_s, 60.0);
+  // A position with a runway, or a take-off time without one, is an error naming the key.
+  EXPECT_NE(error_of("aircraft: [{callsign: A1, type: B738, runway: KJFK/22R, alt: 3000}]")
+                .find("alt"),
+            std::string::npos);
+  EXPECT_NE(error_of("aircraft: [{callsign: A1, type: B738, lat: 40, lon: -73, heading_deg: 0, "
+                     "alt: 3000, speed: 250, takeoff: 60}]")
+                .find("only for an aircraft created on a 'runway'"),
+            std::string::npos);
+  EXPECT_NE(error_of("aircraft: [{callsign: A1, type: B738, runway: KJFK/22R, time: 60, "
+                     "takeoff: 30}]")
+                .find("before"),
+            std::string::npos);
 }
 
 TEST(Scenario, YamlAircraftBecomeCommandsInTimeOrder) {
