@@ -75,6 +75,7 @@ ParseResult parse_command(std::string_view line) {
                       fmt::format("no command '{}' (HELP lists them)", verb)};
   }
   const std::size_t given = words.size() - 1;
+  const CommandSpec* first_form = spec;
   spec = find_command_form(spec->verb, given);
   const std::size_t lo = spec->min_args(), hi = spec->max_args();
   if (given < lo || given > hi) {
@@ -96,6 +97,12 @@ ParseResult parse_command(std::string_view line) {
       return arg_error(ErrorCode::bad_arg, *spec, fmt::format("{}: missing", arg.name));
     }
     if (!parse_argument(arg.type, text, values[i], why)) {
+      if (spec != first_form)  // e.g. a truncated position CRE: the count error of the verb
+        return arg_error(ErrorCode::arg_count, *first_form,
+                         fmt::format("{} takes {} arguments, or {} ({}; {}: {}), but {} {} given",
+                                     first_form->verb, first_form->min_args(), spec->min_args(),
+                                     spec->usage(), arg.name, why, given,
+                                     given == 1 ? "was" : "were"));
       return arg_error(ErrorCode::bad_arg, *spec, fmt::format("{}: {}", arg.name, why));
     }
   }

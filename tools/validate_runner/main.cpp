@@ -2,7 +2,8 @@
 ///
 /// Flies the verification scenarios of the seed's chapter 12 (constant-CAS climb and descent,
 /// Mach/CAS descent and CAS/Mach climb, level speed changes at 10,000 ft and FL300, a climb with
-/// speed changes, a commanded vertical speed, a 100-degree turn) with aircraft of the open fleet,
+/// speed changes, a commanded vertical speed, a 100-degree turn) and a departure from a runway
+/// (seed 5.2.2, 12.11.1) with aircraft of the open fleet,
 /// in fast time, and writes one CSV time history per scenario and type into DIR (default
 /// build/validation), plus DIR/index.csv (file, type, scenario, title, kind). tools/validate
 /// renders the CSVs as PNG strip charts like the seed's figures (docs/validation.md).
@@ -50,6 +51,7 @@ struct Scenario {
   double mass_kg;
   double duration_s;
   std::vector<Event> events;
+  bool departure = false;  ///< parked on a runway (h0_ft its elevation, v0 unused), then events
 };
 
 /// Type-appropriate speeds: the jets fly the seed's MD-80 numbers; the turboprop and the piston
@@ -153,6 +155,18 @@ std::vector<Scenario> scenarios_for(const perf::AircraftType& t) {
                {{5, [](Aircraft& a) {
                    a.command_heading(units::deg_to_rad(90), control::TurnDirection::left);
                  }}}});
+  // Seed 5.2.2 Regions 12-14, 10.1.2 Figure 10.1, 12.11.1: take-off at the reference mass from
+  // a sea-level runway, cleared to 6,000 ft above it, the climb schedule from 400 ft.
+  s.push_back({"departure",
+               "Departure: ground roll, rotation, initial climb, flap retraction, climb to 6,000 ft "
+               "(seed 5.2.2, Fig. 10.1, 12.11.1)",
+               "dep",
+               0,
+               0,
+               m,
+               p.jet ? 420.0 : 600.0,
+               {{0, [](Aircraft& a) { a.command_takeoff(); }}},
+               true});
   if (!p.jet) return s;
   const double light = 1.1 * t.m_min_kg;
   s.push_back({"mach_cas_descent",
@@ -207,15 +221,21 @@ void fly(const AircraftModel& model, const Scenario& sc, const std::filesystem::
   x.mass_kg = sc.mass_kg;
   x.tas_mps = sc.v0 < 2.0 ? atmosphere::mach_to_tas(sc.v0, x.position.h_m)
                           : atmosphere::cas_to_tas(kt_to_mps(sc.v0), x.position.h_m);
-  Aircraft ac(model, x, env);
+  Aircraft ac = sc.departure ? Aircraft(model,
+                                        RunwayPosition{x.position.lat_rad, x.position.lon_rad,
+                                                       x.position.h_m, 0.0},
+                                        sc.mass_kg, env)
+                             : Aircraft(model, x, env);
   std::ofstream out(csv);
   if (!out) throw Error(csv.string() + ": cannot write");
   out << "t_s,alt_ft,cas_kt,mach,vs_fpm,cl,thrust_kN,thrust_max_kN,thrust_idle_kN,region,"
-         "heading_deg,bank_deg,lat_deg,lon_deg,speed_target,mass_kg,turned_deg,east_nm,north_nm\n";
+         "heading_deg,bank_deg,lat_deg,lon_deg,speed_target,mass_kg,turned_deg,east_nm,north_nm,"
+         "dist_nm,config,gear_down,phase\n";
   size_t next = 0;
   const double dt = model.dt_s();
   double turned_deg = 0, prev_psi = x.psi_rad;  // signed heading change flown (+ right)
   const double lat0 = x.position.lat_rad, lon0 = x.position.lon_rad;
+  double dist_m = 0;  // distance flown over the ground from the start
   const int n = static_cast<int>(sc.duration_s / dt + 0.5);
   for (int i = 0; i <= n; ++i) {
     const double t = i * dt;
@@ -229,19 +249,22 @@ void fly(const AircraftModel& model, const Scenario& sc, const std::filesystem::
     const double east_nm = units::m_to_nm(units::wrap_pi(s.position.lon_rad - lon0) *
                                           std::cos(lat0) * kMeanEarthRadius_m);
     const double north_nm = units::m_to_nm((s.position.lat_rad - lat0) * kMeanEarthRadius_m);
-    char line[480];
+    char line[560];
     const double target =
         r.speed_unit == control::SpeedUnit::cas ? units::mps_to_kt(r.speed_target) : r.speed_target;
     std::snprintf(
         line, sizeof line,
         "%.2f,%.2f,%.3f,%.5f,%.1f,%.5f,%.3f,%.3f,%.3f,%d,%.4f,%.4f,%.7f,%.7f,%.5f,%.1f,%.3f,%.4f,"
-        "%.4f\n",
+        "%.4f,%.4f,%d,%d,%d\n",
         t, units::m_to_ft(s.position.h_m), units::mps_to_kt(atmosphere::tas_to_cas(s.tas_mps, c)),
         s.tas_mps / c.a_mps, units::mps_to_fpm(s.tas_mps * std::sin(s.gamma_rad)), r.cl,
         r.thrust_N / 1000, r.thrust_max_N / 1000, r.thrust_idle_N / 1000,
         control::region_number(r.region), units::rad_to_deg(s.psi_rad),
         units::rad_to_deg(s.phi_rad), units::rad_to_deg(s.position.lat_rad),
-        units::rad_to_deg(s.position.lon_rad), target, s.mass_kg, turned_deg, east_nm, north_nm);
+        units::rad_to_deg(s.position.lon_rad), target, s.mass_kg, turned_deg, east_nm, north_nm,
+        units::m_to_nm(dist_m), perf::index(r.config), r.gear_down ? 1 : 0,
+        static_cast<int>(ac.phase()));
+    dist_m += dt * s.tas_mps * std::cos(s.gamma_rad);  // calm air: ground speed = TAS cos(gamma)
     out << line;
     if (i < n && ac.step(env) != dynamics::StepStatus::ok)
       throw Error(sc.id + ": the dynamics returned a non-finite state at t = " + std::to_string(t));
