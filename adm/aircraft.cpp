@@ -158,8 +158,8 @@ void Aircraft::command_takeoff(std::optional<double> cleared_altitude_m) {
   if (flight_phase_ != FlightPhase::parked)
     throw Error("aircraft " + t.code + ": take-off: not parked on a runway (phase " +
                 to_string(flight_phase_) + ")");
-  const double h = cleared_altitude_m.value_or(runway_elevation_m_ +
-                                               control::terminal::kDefaultClearedHeight_m);
+  // Without one, the altitude cleared while parked (command_altitude), else the default.
+  const double h = cleared_altitude_m.value_or(cleared_altitude_m_);
   if (!std::isfinite(h) || h <= runway_elevation_m_ + control::terminal::kInitialClimbHeight_m ||
       h > t.h_mo_m)
     reject(t, "cleared altitude_m", h, "must be above 400 ft over the runway and <= h_MO");

@@ -145,12 +145,14 @@ Reply takeoff(const TakeOff& c, SimulationContext& ctx) {
                                                    " ceiling of " + fmt_alt(ceiling));
   }
   ac.command_takeoff(c.alt_m);  // a tgf::Error (altitude not above 400 ft AGL) is REJECTED
-  const double cleared =
-      c.alt_m.value_or(ac.runway_elevation_m() + control::terminal::kDefaultClearedHeight_m);
-  char b[200];
-  std::snprintf(b, sizeof b, "%s cleared for take-off%s%s, climb to %s, V_R %.0f kt",
-                c.callsign.c_str(), f->runway.empty() ? "" : " runway ", f->runway.c_str(),
-                fmt_alt(cleared).c_str(), mps_to_kt(ac.rotation_speed_cas_mps()));
+  const std::string climb =
+      c.alt_m ? "climb to " + fmt_alt(*c.alt_m)
+              : "climb to the altitude cleared before (ALT), else " +
+                    fmt_alt(ac.runway_elevation_m() + control::terminal::kDefaultClearedHeight_m);
+  char b[240];
+  std::snprintf(b, sizeof b, "%s cleared for take-off%s%s, %s, V_R %.0f kt", c.callsign.c_str(),
+                f->runway.empty() ? "" : " runway ", f->runway.c_str(), climb.c_str(),
+                mps_to_kt(ac.rotation_speed_cas_mps()));
   return Reply::success(b);
 }
 

@@ -114,7 +114,10 @@ TEST_F(Departure, TakeoffOfAnAirborneOrRollingAircraftIsRefusedAndChangesNothing
   EXPECT_EQ(ac.phase(), FlightPhase::parked);
   const Reply ok = p.run("CTO DAL12");
   ASSERT_TRUE(ok.ok) << ok.message;
-  EXPECT_NE(ok.message.find("runway KJFK/22R, climb to 6013 ft"), std::string::npos) << ok.message;
+  EXPECT_NE(ok.message.find("runway KJFK/22R, climb to the altitude cleared before (ALT), else "
+                            "6013 ft"),
+            std::string::npos)
+      << ok.message;
   EXPECT_EQ(ac.phase(), FlightPhase::takeoff_roll);
   fly(5.0);
   const Reply twice = p.run("TAKEOFF DAL12");
@@ -134,6 +137,17 @@ TEST_F(Departure, TakeoffClimbsToTheClearedAltitudeOnTheRunwayCourse) {
   EXPECT_NEAR(m_to_ft(f.aircraft.state().position.h_m), 5000.0, 100.0);
   EXPECT_EQ(f.aircraft.config(), perf::Config::clean);
   EXPECT_NEAR(rad_to_deg(f.aircraft.state().psi_rad), 211.1, 1.0);  // no heading: runway course
+}
+
+// ALT while parked is the cleared altitude of a later TAKEOFF without one (the scenario's
+// cleared_alt of a runway aircraft).
+TEST_F(Departure, AnAltitudeGivenWhileParkedIsTheClearedAltitude) {
+  ASSERT_TRUE(p.run("CRE DAL12 B738 KJFK/22R").ok);
+  ASSERT_TRUE(p.run("ALT DAL12 9000").ok);
+  ASSERT_TRUE(p.run("TAKEOFF DAL12").ok);
+  Flight& f = flight("DAL12");
+  fly_until_airborne(f);
+  EXPECT_NEAR(m_to_ft(f.aircraft.targets().h_m), 9000.0, 1e-6);
 }
 
 TEST_F(Departure, AHeadingGivenWhileParkedIsFlownFrom400Ft) {
