@@ -158,8 +158,8 @@ void Aircraft::command_takeoff(std::optional<double> cleared_altitude_m) {
   if (flight_phase_ != FlightPhase::parked)
     throw Error("aircraft " + t.code + ": take-off: not parked on a runway (phase " +
                 to_string(flight_phase_) + ")");
-  const double h = cleared_altitude_m.value_or(runway_elevation_m_ +
-                                               control::terminal::kDefaultClearedHeight_m);
+  // Without one, the altitude cleared while parked (command_altitude), else the default.
+  const double h = cleared_altitude_m.value_or(cleared_altitude_m_);
   if (!std::isfinite(h) || h <= runway_elevation_m_ + control::terminal::kInitialClimbHeight_m ||
       h > t.h_mo_m)
     reject(t, "cleared altitude_m", h, "must be above 400 ft over the runway and <= h_MO");
@@ -348,8 +348,11 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
                                        vg ? vertical_.vs_mps : targets_.vs_mps};
   const control::LongitudinalOutput lo =
       control::longitudinal_step(model_->gains(), model_->longitudinal_params(), lt, in, dt, lon_);
+  // The take-off/landing bank limits below BADA's H_max,TO (400 ft, the seed's manoeuvre height
+  // of 5.2.2) above the runway (sea level for an aircraft that has none).
+  const bool low = x_.position.h_m - runway_elevation_m_ < g.h_max_to_m;
   const double phi_des = control::lateral_step(
-      model_->lateral_params(), control::bank_limits(g, false), targets_.lateral, x_.psi_rad, lat_);
+      model_->lateral_params(), control::bank_limits(g, low), targets_.lateral, x_.psi_rad, lat_);
 
   dynamics::Controls u;
   u.thrust_N = lo.thrust_N;

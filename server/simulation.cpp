@@ -229,6 +229,7 @@ void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned wo
         ++tallies_[worker].non_finite;
       }
       if (f.vertical.new_miss()) ++tallies_[worker].new_misses;
+      f.engage_after_takeoff();
     }
     dis_.encode(worker, f, env, tick_frame_, tick_dis_time_s_, tick_past_hour_s_);
   }

@@ -79,6 +79,7 @@ void expect_same_values(const CommandSpec& spec, const Command& a, const Command
 
 TEST(CommandText, EveryExampleRoundTrips) {
   for (const CommandSpec& c : command_table()) {
+    // The verb's own form comes back (CRE: the position or the runway form).
     const Command original = parsed(c.example);
     const std::string once = to_text(original);
     const Command again = parsed(once);
