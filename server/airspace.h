@@ -9,6 +9,7 @@
 
 #include "adm/dynamics/environment.h"
 #include "adm/dynamics/wind_field.h"
+#include "adm/navigation/magnetic.h"
 #include "adm/navigation/nav_database.h"
 #include "server/scenario.h"
 
@@ -31,6 +32,13 @@ struct Airspace {
   nav::NavDatabase navdb;
   NavChoice nav;
   std::map<std::string, NavChoice> nav_overrides;
+  /// Headings of HDG, HOLD inbound courses and route CF / HM courses are magnetic (turned true
+  /// with nav::variation_at() where the aircraft or the fix is), or true (seed 8.1, 8.3.4).
+  bool headings_magnetic = true;
+  /// The variation at p when headings are magnetic and the nav data give one there, else 0.
+  double variation_rad(const nav::LatLon& p) const {
+    return headings_magnetic ? nav::variation_at(navdb, p).value_or(0.0) : 0.0;
+  }
 };
 
 }  // namespace tgf::server

@@ -242,14 +242,15 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     r.skip = k;
     return r;
   }
-  const CommandSpec* spec = find_command(verb);
+  // BlueSky's bare HOLD pauses the simulation; with arguments it is tgf's holding pattern.
+  const CommandSpec* spec = find_command(verb == "HOLD" && words.size() == 1 ? "PAUSE" : verb);
   if (spec == nullptr) {
     r.skip = SkipKind::unknown;
     return r;
   }
   std::vector<std::string> args(words.begin() + 1, words.end());
   if (spec->verb == "PAUSE" || spec->verb == "OP") {
-    args.clear();  // BlueSky's HOLD/OP take no arguments
+    args.clear();  // BlueSky's OP takes no arguments
   } else if (spec->verb == "DEFWPT" && args.size() == 4) {
     r.notes.push_back(fmt::format("DEFWPT type '{}' ignored (tgf waypoints have no type)",
                                   args[3]));

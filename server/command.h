@@ -125,6 +125,15 @@ struct FlyIls {
   std::string callsign, runway;
 };
 
+/// HOLD callsign fix [inbound_course] [L|R] [leg]: an ATC holding pattern at a fix or a
+/// fix-radial-distance (seed 8.3.3; the entry, racetrack and speed are adm's holding_pattern.h).
+struct HoldAtFix {
+  std::string callsign, fix;
+  std::optional<double> inbound_rad;  ///< the inbound course as typed (deg, 0-360); none: as flown
+  std::optional<TurnDirection> turn;  ///< none: right turns
+  std::optional<std::string> leg;     ///< minutes ("1.5") or a distance ("5NM"); none: ICAO time
+};
+
 // --- environment and simulation control ------------------------------------------------------
 /// WIND: define wind at a point, at one altitude or at all altitudes.
 struct SetWind {
@@ -133,7 +142,7 @@ struct SetWind {
   double from_rad = 0.0;        ///< direction the wind blows FROM, true [rad]
   double speed_mps = 0.0;
 };
-/// PAUSE / HOLD: freeze the simulation (HOLD is BlueSky's pause, not a holding pattern).
+/// PAUSE / FREEZE: freeze the simulation (a .scn file's bare HOLD, BlueSky's pause, maps here).
 struct Pause {};
 /// OP / RESUME: run the simulation.
 struct Resume {};
@@ -165,7 +174,7 @@ struct Quit {};
 using Command =
     std::variant<CreateAircraft, DeleteAircraft, QueryPosition, SetHeading, SetAltitude, SetSpeed,
                  SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint, AddWaypoint, AssignRoute,
-                 DirectTo, CaptureRoute, InterceptRoute, FlyIls, SetWind, Pause, Resume, SetRate,
+                 DirectTo, CaptureRoute, InterceptRoute, FlyIls, HoldAtFix, SetWind, Pause, Resume, SetRate,
                  ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit>;
 
 /// True for the commands a control session answers itself (HELP, FORMAT, AUTH, QUIT: scope

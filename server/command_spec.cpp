@@ -209,8 +209,9 @@ constexpr std::array kTable = {
     .args = {arg<&SetHeading::callsign>("callsign", A::callsign),
              arg<&SetHeading::hdg_rad>("hdg", A::heading),
              arg<&SetHeading::turn>("L|R", A::turn, kOptional)},
-    .help = "Fly a heading (deg true, 0-360), turning the shorter way or the way given; leaves "
-            "route guidance.",
+    .help = "Fly a heading (deg, 0-360; magnetic where the nav data give a variation, unless "
+            "the scenario says headings: true; POS says which), turning the shorter way or the "
+            "way given; leaves route guidance.",
     .example = "HDG KLM123 270 L"}),
   declare<&commands::altitude>({
     .verb = "ALT", .aliases = {"ALTITUDE"}, .group = "Autopilot",
@@ -263,9 +264,14 @@ constexpr std::array kTable = {
   declare<&commands::assign_route>({
     .verb = "ROUTE", .aliases = {"RTE"}, .group = "Route",
     .args = {arg<&AssignRoute::callsign>("callsign", A::callsign),
-             arg<&AssignRoute::waypoints>("wpt", A::waypoint, kRepeats)},
-    .help = "Replace the route with these waypoints, in order; capture it with CAPTURE or "
-            "INTERCEPT.",
+             arg<&AssignRoute::waypoints>("wpt", A::token, kRepeats)},
+    .help = "Replace the route with these waypoints, in order, and capture it (automatic "
+            "capture; one waypoint: direct to it). A waypoint may be a fix-radial-distance "
+            "(JFK090020) and take leg options after ':' (route_text.h): FO fly-over, IF "
+            "initial-fix capture (first only), DF, CFddd course to fix, RFL@ctr / RFR@ctr radius "
+            "to fix round a centre fix, HM[=crs;L|R;leg] hold to manual termination (';' "
+            "between its fields: a comma separates arguments), and restrictions after '/': "
+            "DPK:FO CCC:RFR@CTR VVV:HM=270;L;1.5.",
     .example = "ROUTE KLM123 SPY EEL TOPPA"}),
   declare<&commands::direct_to>({
     .verb = "DIRECT", .aliases = {"DCT", "DIRTO"}, .group = "Route",
@@ -294,6 +300,23 @@ constexpr std::array kTable = {
             "threshold, then hold the runway heading (no landing yet). Replaces the route. A "
             "ROUTE ending at an AIRPORT/RWY threshold also flies its localizer.",
     .example = "ILS KLM123 KJFK/04L"}),
+  declare<&commands::hold_at>({
+    .verb = "HOLD", .group = "Route",
+    .args = {arg<&HoldAtFix::callsign>("callsign", A::callsign),
+             arg<&HoldAtFix::fix>("fix", A::waypoint),
+             arg<&HoldAtFix::inbound_rad>("inbound_course", A::heading, kOptional),
+             arg<&HoldAtFix::turn>("L|R", A::turn, kOptional),
+             arg<&HoldAtFix::leg>("leg", A::token, kOptional)},
+    .help = "Hold at a fix or a fix-radial-distance (JFK090020): fly to it, enter (direct, "
+            "parallel or teardrop, from the heading on arrival) and fly the racetrack until DCT, "
+            "ROUTE, HDG or a new HOLD. Inbound course in deg (default: the bearing to the fix "
+            "now), L or R turns (default R), leg in minutes (1.5) or nm (5NM; default 1 min at "
+            "or below 14,000 ft, 1.5 min above). The aircraft slows to the ICAO holding speed "
+            "(230 kt to 14,000 ft, 240 kt to 20,000 ft, 265 kt above, M0.83 above FL340) unless "
+            "a SPD follows the HOLD. Omit an optional argument with an empty one: HOLD KLM123 "
+            "SPY,,L. HOLD without arguments is refused here (PAUSE freezes the simulation); in a "
+            ".scn file a bare HOLD is BlueSky's pause.",
+    .example = "HOLD KLM123 SPY 270 L 1.5"}),
   // --- environment ---------------------------------------------------------------------------
   declare<&commands::wind>({
     .verb = "WIND", .group = "Environment",
@@ -307,8 +330,9 @@ constexpr std::array kTable = {
     .example = "WIND 52.3 4.76 * 270 35"}),
   // --- simulation ----------------------------------------------------------------------------
   declare<&commands::pause>({
-    .verb = "PAUSE", .aliases = {"HOLD", "FREEZE"}, .group = "Simulation",
-    .help = "Freeze the simulation (HOLD is BlueSky's name for it; it is not a holding pattern).",
+    .verb = "PAUSE", .aliases = {"FREEZE"}, .group = "Simulation",
+    .help = "Freeze the simulation (a bare HOLD in a .scn file, BlueSky's pause, does this; on "
+            "the control socket HOLD is the holding pattern).",
     .example = "PAUSE"}),
   declare<&commands::resume>({
     .verb = "OP", .aliases = {"RESUME", "RUN"}, .group = "Simulation",
@@ -479,7 +503,9 @@ std::string commands_markdown() {
       "argument between two commas omits an optional one). BlueSky's `callsign VERB args` order "
       "is accepted too.\n\n"
       "Units: altitudes in ft or `FL240`; speeds in kt CAS or Mach (`M0.78`, `M78`, or a bare "
-      "number below 1); headings and directions in degrees true, 0-360; vertical speeds in "
+      "number below 1); headings and directions in degrees, 0-360 (true; the headings of "
+      "HDG, HOLD and route CF/HM courses magnetic where the nav data give a variation, unless "
+      "the scenario says headings: true); vertical speeds in "
       "ft/min; latitudes and longitudes in decimal degrees (`52.3`, `-4.5`) or with a hemisphere "
       "letter (`N52.3`, `W074.5`, `5218N`, `521830N`, `0743015W`).\n\n"
       "Error codes: `UNKNOWN_VERB`, `BAD_ARG` (with the usage), `ARG_COUNT` (with the usage), "

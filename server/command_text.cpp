@@ -88,6 +88,15 @@ struct Writer {
   std::string operator()(const FlyIls& c) const {
     return fmt::format("ILS {} {}", c.callsign, c.runway);
   }
+  std::string operator()(const HoldAtFix& c) const {
+    std::string s = fmt::format("HOLD {},{}", c.callsign, c.fix);
+    const char* turn = !c.turn ? "" : *c.turn == TurnDirection::left ? "L" : "R";
+    if (c.inbound_rad || c.turn || c.leg)
+      s += fmt::format(",{}", c.inbound_rad ? deg(*c.inbound_rad) : std::string{});
+    if (c.turn || c.leg) s += fmt::format(",{}", turn);
+    if (c.leg) s += fmt::format(",{}", *c.leg);
+    return s;
+  }
   std::string operator()(const SetWind& c) const {
     return fmt::format("WIND {} {} {} {} {}", deg(c.lat_rad), deg(c.lon_rad),
                        c.alt_m ? ft(*c.alt_m) : std::string("*"), deg(c.from_rad),

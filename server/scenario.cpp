@@ -57,8 +57,13 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
     if (root["name"]) s.name = root["name"].text();
 
     if (const Field env = root["environment"]) {
-      env.allow_keys({"isa_dev_K", "winds", "navigation"});
+      env.allow_keys({"isa_dev_K", "winds", "navigation", "headings"});
       if (env["navigation"]) navigation(env["navigation"], s.nav);
+      if (const Field h = env["headings"]) {
+        const std::string v = h.text();
+        if (v != "magnetic" && v != "true") h.fail("'" + v + "' is neither magnetic nor true");
+        s.headings_magnetic = v == "magnetic";
+      }
       if (env["isa_dev_K"]) s.isa_dev_K = env["isa_dev_K"].number(-60.0, 60.0, "K");
       if (const Field winds = env["winds"]) {
         std::set<double> seen;
@@ -154,6 +159,7 @@ Scenario load_scenario_file(const std::filesystem::path& path, bool strict) {
     s.warnings = std::move(script.warnings);
     s.summary = std::move(script.summary);
     s.lenient = !strict;
+    s.headings_magnetic = false;  // BlueSky's headings are true
     return s;
   }
   if (ext == ".yaml" || ext == ".yml") {

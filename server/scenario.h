@@ -37,6 +37,9 @@ struct Scenario {
   /// and the per-aircraft overrides by callsign.
   NavChoice nav;
   std::map<std::string, NavChoice> nav_overrides;
+  /// environment.headings: magnetic (the default of YAML scenarios and of the control socket)
+  /// or true (every heading and course true; a .scn file's, as in BlueSky).
+  bool headings_magnetic = true;
   std::vector<ScenarioEntry> entries;  ///< sorted by time (stable)
   std::vector<std::string> warnings;   ///< skipped lines of a .scn
   std::string summary;                 ///< a .scn's summary line (lines read, run, skipped)

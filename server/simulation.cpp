@@ -74,6 +74,7 @@ void Simulation::load(const Scenario& scenario) {
   airspace_.env.dT_K = scenario.isa_dev_K;
   airspace_.nav = scenario.nav;
   airspace_.nav_overrides = scenario.nav_overrides;
+  airspace_.headings_magnetic = scenario.headings_magnetic;
   airspace_.wind_layers = scenario.winds;
   airspace_.wind = airspace_.wind_layers.empty() ? dynamics::WindField{}
                                                  : dynamics::WindField(airspace_.wind_layers);

@@ -51,19 +51,95 @@ bool RouteGuidance::localizer_leg_active() const noexcept {
   return manager_.status().leg == last && l.type == LegType::CF && l.fix.id == loc_->key;
 }
 
-void RouteGuidance::update(Aircraft& ac, const dynamics::Environment& env) noexcept {
+void RouteGuidance::kinematics(const Aircraft& ac, const dynamics::Environment& env,
+                               GuidanceInput& in) const noexcept {
   const dynamics::AircraftState& x = ac.state();
-  const nav::LatLon truth{x.position.lat_rad, x.position.lon_rad};
   const dynamics::WindSample w = env.wind_at(x.position.h_m);
   const double v_h = x.tas_mps * std::cos(x.gamma_rad);
   const double vn = v_h * std::cos(x.psi_rad) + w.north_mps;
   const double ve = v_h * std::sin(x.psi_rad) + w.east_mps;
+  in.heading_rad = x.psi_rad;
+  in.tas_mps = v_h;
+  in.alt_m = x.position.h_m;
+  in.gs_mps = std::hypot(vn, ve);
+  in.track_rad = in.gs_mps > 0 ? units::wrap_2pi(std::atan2(ve, vn)) : x.psi_rad;
+}
 
-  in_.heading_rad = x.psi_rad;
-  in_.tas_mps = v_h;
-  in_.alt_m = x.position.h_m;
-  in_.gs_mps = std::hypot(vn, ve);
-  in_.track_rad = in_.gs_mps > 0 ? units::wrap_2pi(std::atan2(ve, vn)) : x.psi_rad;
+GuidanceInput RouteGuidance::present_input(const Aircraft& ac,
+                                           const dynamics::Environment& env) const {
+  GuidanceInput now = in_;
+  kinematics(ac, env, now);
+  if (!updated_) now.pos = {ac.state().position.lat_rad, ac.state().position.lon_rad};
+  return now;
+}
+
+void RouteGuidance::holding_speed(Aircraft& ac, GuidanceMode mode) noexcept {
+  const bool holding = mode == GuidanceMode::hold && manager_.holding().phase() != HoldPhase::exited;
+  const control::SpeedRequest& now = ac.targets().speed;
+  const bool ours = (hold_cas_mps_ > 0 && now.kind == control::SpeedCommand::cas &&
+                     now.cas_mps == hold_cas_mps_) ||
+                    (hold_mach_ > 0 && now.kind == control::SpeedCommand::mach &&
+                     now.mach == hold_mach_);
+  if ((hold_cas_mps_ > 0 || hold_mach_ > 0) && !ours) {  // a SPD during the hold
+    hold_speed_released_ = true;
+    hold_cas_mps_ = hold_mach_ = 0;
+  }
+  try {
+    if (!holding) {
+      if (prev_mode_ == GuidanceMode::hold && (hold_cas_mps_ > 0 || hold_mach_ > 0)) {
+        switch (before_hold_.kind) {  // back to the speed flown before the hold
+          case control::SpeedCommand::cas:
+            ac.command_speed_cas(before_hold_.cas_mps);
+            break;
+          case control::SpeedCommand::mach:
+            ac.command_speed_mach(before_hold_.mach);
+            break;
+          case control::SpeedCommand::cas_mach:
+            ac.command_speed_cas_mach(before_hold_.cas_mps, before_hold_.mach);
+            break;
+          case control::SpeedCommand::schedule:
+            ac.command_speed_schedule();
+            break;
+        }
+      }
+      hold_cas_mps_ = hold_mach_ = 0;
+      hold_speed_released_ = false;
+      return;
+    }
+    if (hold_speed_released_) return;
+    const HoldSpec& s = manager_.holding().spec();
+    const HoldingSpeed lim = s.speed_cas_mps > 0 ? HoldingSpeed{s.speed_cas_mps, 0}
+                                                 : icao_holding_speed(ac.state().position.h_m);
+    const StepReport& r = ac.last_step();  // the speed flown (resolved, in its unit)
+    if (hold_cas_mps_ == 0 && hold_mach_ == 0) before_hold_ = now;
+    if (lim.cas_mps > 0) {
+      const bool faster = r.speed_unit == control::SpeedUnit::mach ||
+                          r.speed_target > lim.cas_mps + 0.01 || hold_cas_mps_ > 0;
+      if (faster && hold_cas_mps_ != lim.cas_mps) {
+        ac.command_speed_cas(lim.cas_mps);
+        hold_cas_mps_ = lim.cas_mps;
+        hold_mach_ = 0;
+      }
+    } else if (lim.mach > 0) {
+      const bool faster = (r.speed_unit == control::SpeedUnit::mach &&
+                           r.speed_target > lim.mach + 1e-4) ||
+                          hold_mach_ > 0;
+      if (faster && hold_mach_ != lim.mach) {
+        ac.command_speed_mach(lim.mach);
+        hold_mach_ = lim.mach;
+        hold_cas_mps_ = 0;
+      }
+    }
+  } catch (...) {  // a speed the type cannot fly here: keep the one it flies
+    hold_speed_released_ = true;
+  }
+}
+
+void RouteGuidance::update(Aircraft& ac, const dynamics::Environment& env) noexcept {
+  const dynamics::AircraftState& x = ac.state();
+  const nav::LatLon truth{x.position.lat_rad, x.position.lon_rad};
+  kinematics(ac, env, in_);
+  updated_ = true;
   gps_.step();
   switch (cfg_.source) {
     case NavSource::perfect:
@@ -109,6 +185,7 @@ void RouteGuidance::update(Aircraft& ac, const dynamics::Environment& env) noexc
     ac.set_lateral(cmd);  // cannot throw: the target is finite
   else if (!finite)
     ++faults_;
+  holding_speed(ac, mode);
   prev_mode_ = mode;
 }
 

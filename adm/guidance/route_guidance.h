@@ -22,6 +22,10 @@
 /// of GPS/VOR, and the FTE is the ILS bearing wander (11.3), d_s = distance to the threshold.
 /// When the localizer leg ends at the threshold the runway course is held (no landing yet:
 /// take-off and landing are a later issue).
+/// Holds (seed 8.3.3; holding_pattern.h): while the manager holds, the aircraft flies at most the
+/// hold's speed (commanded in the HoldSpec, else the ICAO limit at its altitude, re-evaluated as
+/// it changes); a speed command given during the hold releases it, and on leaving the hold the
+/// speed request from before is restored (when the hold had changed it and no SPD came).
 /// Tests: tests/adm/route_guidance_test.cpp (the real Aircraft on a route, with errors on/off),
 /// tests/adm/localizer_test.cpp (localizer intercept, tracking and error statistics).
 
@@ -83,12 +87,20 @@ class RouteGuidance {
 
   /// The guidance input of the last update (estimated position, kinematics, FTE).
   const GuidanceInput& last_input() const { return in_; }
+  /// The input a command between ticks should judge by: the kinematics of the aircraft's
+  /// present state, the last estimated position (the true one before the first update).
+  GuidanceInput present_input(const Aircraft& ac, const dynamics::Environment& env) const;
+  /// The speed the hold has the aircraft fly (CAS [m/s]; 0: none, or released by a SPD).
+  double holding_speed_cas_mps() const { return hold_cas_mps_; }
   const NavConfig& config() const { return cfg_; }
   /// Ticks whose guidance target was not finite and was dropped (the aircraft kept its last).
   long faults() const { return faults_; }
 
  private:
   bool localizer_leg_active() const noexcept;
+  void kinematics(const Aircraft& ac, const dynamics::Environment& env,
+                  GuidanceInput& in) const noexcept;
+  void holding_speed(Aircraft& ac, GuidanceMode mode) noexcept;
 
   NavConfig cfg_;
   RouteManager manager_;
@@ -102,6 +114,12 @@ class RouteGuidance {
   GuidanceInput in_;
   GuidanceMode prev_mode_ = GuidanceMode::heading_hold;
   long faults_ = 0;
+  bool updated_ = false;
+  // Holding speed (seed 8.3.3, ICAO Doc 8168): what the hold commanded, and the speed request
+  // it replaced (restored on leaving the hold unless a SPD came in between).
+  double hold_cas_mps_ = 0, hold_mach_ = 0;
+  bool hold_speed_released_ = false;
+  control::SpeedRequest before_hold_;
 };
 
 }  // namespace tgf::guidance

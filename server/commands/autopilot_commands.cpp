@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
+#include "adm/navigation/magnetic.h"
 #include "adm/performance/performance.h"
 #include "core/units.h"
 
@@ -30,13 +32,21 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
   Reply error;
   Flight* f = find_flight(ctx, c.callsign, error);
   if (!f) return error;
-  f->aircraft.command_heading(c.hdg_rad, turn_of(c.turn));
-  f->guidance.manager().hold_heading(c.hdg_rad, turn_of(c.turn));  // leaves the route
-  char b[64];
-  std::snprintf(b, sizeof b, "%s heading %03.0f%s", c.callsign.c_str(), rad_to_deg(c.hdg_rad),
+  // ATC headings are magnetic where the nav data give a variation (Airspace::headings_magnetic).
+  const auto& p = f->aircraft.state().position;
+  const double var = ctx.airspace.variation_rad({p.lat_rad, p.lon_rad});
+  const double psi = nav::magnetic_to_true_rad(c.hdg_rad, var);
+  f->aircraft.command_heading(psi, turn_of(c.turn));
+  f->guidance.manager().hold_heading(psi, turn_of(c.turn));  // leaves the route
+  char b[96];
+  std::snprintf(b, sizeof b, "%s heading %03.0f%s%s", c.callsign.c_str(), rad_to_deg(c.hdg_rad),
                 c.turn == TurnDirection::left    ? " left"
                 : c.turn == TurnDirection::right ? " right"
-                                                 : "");
+                                                 : "",
+                var != 0.0 ? " magnetic" : "");
+  if (var != 0.0)
+    std::snprintf(b + std::strlen(b), sizeof b - std::strlen(b), " (%03.0f true)",
+                  rad_to_deg(psi));
   return Reply::success(b);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The route verbs (seed 8.3; command_spec.cpp has their declarations): DEFWPT, ADDWPT, ROUTE,
-/// DIRECT, CAPTURE, INTERCEPT, ILS. Tested in tests/server/route_commands_test.cpp.
+/// DIRECT, CAPTURE, INTERCEPT, ILS, HOLD. Tested in tests/server/route_commands_test.cpp.
 
 #include "server/command.h"
 #include "server/commands/command_context.h"
@@ -15,5 +15,6 @@ Reply direct_to(const DirectTo& c, SimulationContext& ctx);
 Reply capture_route(const CaptureRoute& c, SimulationContext& ctx);
 Reply intercept_route(const InterceptRoute& c, SimulationContext& ctx);
 Reply fly_ils(const FlyIls& c, SimulationContext& ctx);
+Reply hold_at(const HoldAtFix& c, SimulationContext& ctx);
 
 }  // namespace tgf::server::commands

@@ -1,5 +1,6 @@
 #include "server/commands/traffic_commands.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "adm/atmosphere.h"
@@ -8,6 +9,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "adm/guidance/localizer.h"
+#include "adm/navigation/magnetic.h"
 
 namespace tgf::server::commands {
 namespace {
@@ -104,6 +106,49 @@ Reply position(const QueryPosition& c, SimulationContext& ctx) {
     text += n;
   }
   if (g.intercept_warning) text += " (vector will not intercept)";
+  // Which north the headings of commands are from here (HDG, HOLD, route courses).
+  const double var = ctx.airspace.variation_rad({x.position.lat_rad, x.position.lon_rad});
+  if (var != 0.0) {
+    char n[96];
+    std::snprintf(n, sizeof n, " headings magnetic var %.1f mag_hdg %.1f",
+                  rad_to_deg(var), rad_to_deg(nav::true_to_magnetic_rad(x.psi_rad, var)));
+    text += n;
+  } else {
+    text += " headings true";
+  }
+  nlohmann::json hold_json = nullptr;
+  if (g.mode == guidance::GuidanceMode::hold) {  // seed 8.3.3: entry, leg, laps
+    const auto& h = f->guidance.manager().holding();
+    const guidance::HoldState hs = h.state();
+    char n[240];
+    const double spd = f->guidance.holding_speed_cas_mps();
+    std::snprintf(n, sizeof n,
+                  " hold %s entry %s leg %s laps %d inbound %03.0f %s last_inbound %.0f s%s",
+                  h.spec().fix.id.c_str(), guidance::to_string(hs.entry),
+                  guidance::to_string(hs.phase), hs.laps,
+                  std::isfinite(hs.inbound_course_rad)
+                      ? rad_to_deg(nav::true_to_magnetic_rad(hs.inbound_course_rad, var))
+                      : 0.0,
+                  hs.turn < 0 ? "L" : "R", hs.last_inbound_s,
+                  spd > 0 ? (" holding_speed " + fmt_kt(spd)).c_str() : "");
+    text += n;
+    hold_json = {{"fix", h.spec().fix.id},
+                 {"entry", guidance::to_string(hs.entry)},
+                 {"leg", guidance::to_string(hs.phase)},
+                 {"laps", hs.laps},
+                 {"inbound_course_deg",  // in the reference of the headings (above)
+                  std::isfinite(hs.inbound_course_rad)
+                      ? nlohmann::json(
+                            rad_to_deg(nav::true_to_magnetic_rad(hs.inbound_course_rad, var)))
+                      : nlohmann::json(nullptr)},
+                 {"turn", hs.turn < 0 ? "L" : "R"},
+                 {"leg_time_s", hs.leg_time_s},
+                 {"leg_distance_nm", m_to_nm(hs.leg_distance_m)},
+                 {"last_inbound_s", hs.last_inbound_s},
+                 {"last_outbound_s", hs.last_outbound_s},
+                 {"holding_speed_kt", spd > 0 ? nlohmann::json(mps_to_kt(spd))
+                                              : nlohmann::json(nullptr)}};
+  }
   if (f->guidance.on_localizer()) text += " on localizer " + f->guidance.localizer()->key;
   nlohmann::json j = {{"callsign", f->callsign},
                       {"type", ac.model().type().code},
@@ -126,7 +171,12 @@ Reply position(const QueryPosition& c, SimulationContext& ctx) {
                       {"cross_track_nm", m_to_nm(g.cross_track_m)},
                       {"to_go_nm", m_to_nm(g.to_go_m)},
                       {"intercept_warning", g.intercept_warning},
-                      {"on_localizer", f->guidance.on_localizer()}};
+                      {"on_localizer", f->guidance.on_localizer()},
+                      {"hold", std::move(hold_json)},
+                      {"heading_reference", var != 0.0 ? "magnetic" : "true"},
+                      {"magnetic_variation_deg", rad_to_deg(var)},
+                      {"magnetic_heading_deg",
+                       rad_to_deg(nav::true_to_magnetic_rad(x.psi_rad, var))}};
   return Reply::success(text, std::move(j));
 }
 

@@ -238,5 +238,21 @@ TEST(RouteText, FixRadialDistanceIsMagneticFromANavaid) {
   EXPECT_FALSE(guidance::lookup_waypoint("VVV09001", db()));
 }
 
+// Magnetic courses (issue 11/5): CF and HM courses turned true with the variation of the nearest
+// station (VVV, -13 deg: 090 M is 077 T); ';' separates HM fields as ',' does (the socket splits
+// at commas); the default stays true.
+TEST(RouteText, MagneticCoursesAndSemicolonHmFields) {
+  const auto m = guidance::parse_route("F1 F2:CF090 VVV:HM=090;L;1.5", db(),
+                                       guidance::CourseReference::magnetic);
+  EXPECT_NEAR(m[1].course_rad, units::deg_to_rad(77), 1e-12);
+  EXPECT_NEAR(m[2].course_rad, units::deg_to_rad(77), 1e-12);
+  EXPECT_EQ(m[2].turn, -1);
+  EXPECT_NEAR(m[2].hold_leg_time_s, 90, 1e-12);
+  const auto t = guidance::parse_route("F1 F2:CF090 VVV:HM=090;L;1.5", db());
+  EXPECT_NEAR(t[1].course_rad, units::deg_to_rad(90), 1e-12);
+  EXPECT_NEAR(t[2].course_rad, units::deg_to_rad(90), 1e-12);
+  EXPECT_THROW(guidance::parse_route("F1 VVV:HM=090;L,1.5", db()), Error);
+}
+
 }  // namespace
 }  // namespace tgf

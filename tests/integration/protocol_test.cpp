@@ -56,9 +56,10 @@ TEST_F(Protocol, CreateAndItsHandlerErrors) {
 
 TEST_F(Protocol, AutopilotAndTransponderCommandsGoodPathAndErrors) {
   ASSERT_TRUE(is_ok(req("CRE AP1 A320 40.0 -73.0 90 12000 260")));
-  EXPECT_EQ(req("HDG AP1 180"), "OK AP1 heading 180");
-  EXPECT_EQ(req("HEADING AP1 200 L"), "OK AP1 heading 200 left");
-  EXPECT_EQ(req("TURN AP1 210 R"), "OK AP1 heading 210 right");
+  // The shipped New York nav data give a variation of -13 deg: headings are magnetic.
+  EXPECT_EQ(req("HDG AP1 180"), "OK AP1 heading 180 magnetic (167 true)");
+  EXPECT_EQ(req("HEADING AP1 200 L"), "OK AP1 heading 200 left magnetic (187 true)");
+  EXPECT_EQ(req("TURN AP1 210 R"), "OK AP1 heading 210 right magnetic (197 true)");
   EXPECT_EQ(req("ALT AP1 FL150"), "OK AP1 altitude 15000 ft");
   EXPECT_EQ(req("ALT AP1 14000 1500"), "OK AP1 altitude 14000 ft");
   EXPECT_THAT(req("ALT AP1 FL450"),
@@ -136,7 +137,7 @@ TEST_F(Protocol, RouteVerbsCheckTheirArgumentsAndFlyTheRoute) {
     return pos.find(" to EEL") != std::string::npos && at != std::string::npos &&
            std::abs(std::stod(pos.substr(at + 5)) - 91.0) < 6.0;
   })) << req("POS RT1");
-  EXPECT_EQ(req("HDG RT1 180"), "OK RT1 heading 180");
+  EXPECT_EQ(req("HDG RT1 180"), "OK RT1 heading 180 magnetic (167 true)");
   EXPECT_THAT(req("POS RT1"), HasSubstr(" nav heading_hold"));
 }
 
@@ -153,7 +154,10 @@ TEST_F(Protocol, SimulationAndSessionCommands) {
   EXPECT_THAT(paused, HasSubstr(" send_errors=0"));
   EXPECT_THAT(paused, ::testing::ContainsRegex(" late p99=[0-9.]+ms max=[0-9.]+ms overruns="));
   EXPECT_EQ(req("OP"), "OK running");
-  EXPECT_THAT(req("HOLD"), StartsWith("OK paused"));
+  // Bare HOLD on the socket is the holding verb without its arguments: refused, nothing paused.
+  EXPECT_THAT(req("HOLD"), StartsWith("ERR ARG_COUNT "));
+  EXPECT_THAT(req("STATUS"), HasSubstr(" running "));
+  EXPECT_THAT(req("FREEZE"), StartsWith("OK paused"));
   EXPECT_EQ(req("RESUME"), "OK running");
   EXPECT_EQ(req("RATE 2"), "OK rate 2.00");
   EXPECT_THAT(req("RATE 0"), StartsWith("ERR BAD_ARG "));

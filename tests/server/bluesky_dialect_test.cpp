@@ -68,7 +68,9 @@ TEST(BlueSkyDialect, CallsignFirstSwapSparesBlueSkyVerbs) {
   EXPECT_EQ(tr("KL204 HDG 90").lines.at(0), "HDG KL204,90");
   EXPECT_EQ(tr("ZOOM 2").skip, SkipKind::display);
   EXPECT_TRUE(tr("exit").quit);
-  EXPECT_EQ(tr("HOLD").lines.at(0), "PAUSE");
+  EXPECT_EQ(tr("HOLD").lines.at(0), "PAUSE");  // BlueSky's bare HOLD pauses
+  EXPECT_EQ(tr("HOLD KL204 SPY 270").lines.at(0).substr(0, 5), "HOLD ");  // tgf's holding verb
+  EXPECT_EQ(tr("KL204 HOLD SPY").lines.at(0).substr(0, 5), "HOLD ");
 }
 
 }  // namespace

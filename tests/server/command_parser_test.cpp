@@ -106,7 +106,11 @@ TEST(CommandParser, Waypoints) {
   EXPECT_FALSE(c.alt_m.has_value());
   ASSERT_TRUE(c.speed.has_value());
   const auto r = parse_as<AssignRoute>("ROUTE KLM123 SPY EEL toppa");
-  EXPECT_EQ(r.waypoints, (std::vector<std::string>{"SPY", "EEL", "TOPPA"}));
+  // ROUTE's tokens are route text (route_text.h: ':' options, '/' restrictions), kept as typed;
+  // the handler upper-cases them.
+  EXPECT_EQ(r.waypoints, (std::vector<std::string>{"SPY", "EEL", "toppa"}));
+  EXPECT_EQ(parse_as<AssignRoute>("ROUTE KLM123 SPY:FO EEL:HM=270;L;1.5").waypoints,
+            (std::vector<std::string>{"SPY:FO", "EEL:HM=270;L;1.5"}));
   EXPECT_EQ(parse_as<AssignRoute>("RTE KLM123 SPY").waypoints.size(), 1u);
   EXPECT_EQ(parse_as<DirectTo>("DIRECT KLM123 EEL").waypoint, "EEL");
   EXPECT_EQ(parse_as<DirectTo>("DCT KLM123 EEL").waypoint, "EEL");
@@ -133,7 +137,20 @@ TEST(CommandParser, WindAndSimulation) {
   ASSERT_TRUE(w2.alt_m.has_value());
   EXPECT_NEAR(*w2.alt_m, 30000 * kFt, kTol);
   parse_as<Pause>("PAUSE");
-  parse_as<Pause>("HOLD");  // BlueSky's pause
+  parse_as<Pause>("FREEZE");
+  // On the socket HOLD is the holding pattern; bare, it is refused with its usage (PAUSE
+  // pauses; a .scn file's bare HOLD is translated to PAUSE by the BlueSky dialect).
+  const auto h = parse_as<HoldAtFix>("HOLD KLM1 SPY,,L");
+  EXPECT_EQ(h.fix, "SPY");
+  EXPECT_FALSE(h.inbound_rad.has_value());
+  EXPECT_EQ(h.turn, TurnDirection::left);
+  EXPECT_FALSE(h.leg.has_value());
+  const auto h2 = parse_as<HoldAtFix>("HOLD KLM1 JFK090020 270 R 5NM");
+  EXPECT_NEAR(*h2.inbound_rad, 270 * kDeg, kTol);
+  EXPECT_EQ(*h2.leg, "5NM");
+  const auto bare = parse_command("HOLD");
+  ASSERT_TRUE(std::holds_alternative<ParseError>(bare));
+  EXPECT_EQ(std::get<ParseError>(bare).code, ErrorCode::arg_count);
   parse_as<Resume>("OP");
   parse_as<Resume>("resume");
   EXPECT_DOUBLE_EQ(parse_as<SetRate>("RATE 4").factor, 4.0);

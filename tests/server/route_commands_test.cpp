@@ -48,5 +48,43 @@ TEST_F(RouteCommands, RouteThenDirectToAWaypointOnIt) {
   EXPECT_EQ(r.message, "KLM123 direct EEL");
 }
 
+// Every leg of the route library through ROUTE (issue 11/6): fly-over, CF, RF, HM (';' between
+// its fields on the socket), initial-fix capture and a fix-radial-distance; a malformed leg is a
+// clear BAD_ARG naming the token, and the route stays as it was.
+TEST_F(RouteCommands, RouteTakesEveryLegForm) {
+  using guidance::LegType;
+  ASSERT_TRUE(p.run("DEFWPT CTR 53.0 6.0").ok);
+  Reply r = p.run("ROUTE KLM123 SPY:FO EEL:CF090 TOPPA:RFR@CTR SPY:HM=270;L;1.5");
+  ASSERT_TRUE(r.ok) << r.message;
+  const auto& rt = route().route();
+  ASSERT_EQ(rt.size(), 4u);
+  EXPECT_TRUE(rt[0].fix.fly_over);
+  EXPECT_EQ(rt[1].type, LegType::CF);
+  EXPECT_NEAR(rt[1].course_rad, units::deg_to_rad(90), 1e-9);  // no variation here: true
+  EXPECT_EQ(rt[2].type, LegType::RF);
+  EXPECT_EQ(rt[2].turn, 1);
+  EXPECT_EQ(rt[3].type, LegType::HM);
+  EXPECT_EQ(rt[3].turn, -1);
+  EXPECT_NEAR(rt[3].hold_leg_time_s, 90, 1e-9);
+  EXPECT_EQ(route().mode(), guidance::GuidanceMode::automatic_capture);
+
+  r = p.run("ROUTE KLM123 spy:if EEL SPY090030");  // lower case is upper-cased; FRD from a fix
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(route().route().initial_fix_capture());
+  EXPECT_EQ(route().route()[2].fix.id, "SPY090030");
+  EXPECT_EQ(route().status().fix_id, "SPY");  // IF: direct through the first fix
+
+  for (const char* bad : {"ROUTE KLM123 SPY EEL:XX", "ROUTE KLM123 SPY EEL:CF400",
+                          "ROUTE KLM123 SPY EEL:RFR@NOWHERE", "ROUTE KLM123 SPY:RFR@CTR",
+                          "ROUTE KLM123 SPY EEL:HM=270;X", "ROUTE KLM123 SPY EEL:HM=270;L;99"}) {
+    r = p.run(bad);
+    EXPECT_FALSE(r.ok) << bad;
+    EXPECT_NE(r.message.find("token"), std::string::npos) << r.message;
+    EXPECT_EQ(route().route().size(), 3u) << bad;  // the SPY:IF route is kept
+  }
+  EXPECT_EQ(p.run("ROUTE KLM123 SPY EEL:XX").code, ErrorCode::bad_arg);
+  EXPECT_EQ(p.run("ROUTE KLM123 SPY NOWHERE:FO").code, ErrorCode::unknown_waypoint);
+}
+
 }  // namespace
 }  // namespace tgf::server

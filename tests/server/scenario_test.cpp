@@ -60,6 +60,20 @@ commands:
   EXPECT_DOUBLE_EQ(s.entries[6].time_s, 60.0);
 }
 
+// Route entries are ROUTE tokens: leg options reach ROUTE whole (issue 11/6).
+TEST(Scenario, YamlRouteEntriesCarryLegOptions) {
+  const auto s = server::parse_yaml_scenario(R"(
+aircraft:
+  - {callsign: AB12, type: A320, lat: 40.9, lon: -73.4, heading_deg: 90, alt: FL100, speed: 250,
+     route: [ALPHA, "BRAVO:FO", "CHARLIE:CF090", "DELTA:HM=270;L;1.5"]}
+)",
+                                             "t.yaml");
+  ASSERT_EQ(s.entries.size(), 2u);
+  const auto& r = std::get<server::AssignRoute>(s.entries[1].command);
+  EXPECT_EQ(r.waypoints,
+            (std::vector<std::string>{"ALPHA", "BRAVO:FO", "CHARLIE:CF090", "DELTA:HM=270;L;1.5"}));
+}
+
 TEST(Scenario, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: x\nwaypoint: []\n"),
             "s.yaml:2:1: waypoint: unknown key (allowed: name, description, environment, "

@@ -66,6 +66,7 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
   const double kCas_kt[] = {250, 280, 280, 200, 100, 270};
   constexpr int kAircraft = 150;
   const long creating0 = g_allocations.load();
+  expect_ok(sim.apply(DefineWaypoint{"ALCFIX", deg_to_rad(40.5), deg_to_rad(-73.0)}), "DEFWPT");
   for (int i = 0; i < kAircraft; ++i) {
     const int k = i % 6;
     CreateAircraft cre{.callsign = "ALC" + std::to_string(i),
@@ -89,6 +90,10 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
       expect_ok(sim.apply(SetSpeed{cre.callsign, SpeedTarget::cas_mps(kt_to_mps(kCas_kt[k] - 10))}),
                 "SPD");
     if (i % 5 == 0) expect_ok(sim.apply(Ident{cre.callsign}), "IDENT");
+    if (i % 7 == 4)  // a hold: entry, racetrack and the holding speed (RouteGuidance)
+      expect_ok(sim.apply(HoldAtFix{cre.callsign, "ALCFIX", std::nullopt, std::nullopt,
+                                    std::nullopt}),
+                "HOLD");
     expect_ok(sim.apply(SetSquawk{cre.callsign, static_cast<std::uint16_t>(01000 + i)}), "SQ");
   }
   expect_ok(sim.apply(SetWind{0, 0, std::nullopt, deg_to_rad(270), kt_to_mps(30)}), "WIND");

@@ -5,7 +5,9 @@
 /// speed changes, a commanded vertical speed, a 100-degree turn) with aircraft of the open fleet,
 /// in fast time, and writes one CSV time history per scenario and type into DIR (default
 /// build/validation), plus DIR/index.csv (file, type, scenario, title, kind). tools/validate
-/// renders the CSVs as PNG strip charts like the seed's figures (docs/validation.md).
+/// renders the CSVs as PNG strip charts like the seed's figures (docs/validation.md). The jets also
+/// fly a holding pattern (seed 8.3.3, RouteGuidance + HoldSpec) at 10,000 ft in a 50 kt wind from
+/// four directions; its CSV has the same columns, east/north from the holding fix.
 /// Errors: one line on stderr, exit status 2.
 
 #include <CLI/CLI.hpp>
@@ -22,6 +24,8 @@
 
 #include "adm/aircraft.h"
 #include "adm/atmosphere.h"
+#include "adm/dynamics/wind_field.h"
+#include "adm/guidance/route_guidance.h"
 #include "core/error.h"
 #include "adm/performance/fleet_loader.h"
 #include "adm/performance/performance.h"
@@ -248,6 +252,72 @@ void fly(const AircraftModel& model, const Scenario& sc, const std::filesystem::
   }
 }
 
+/// One CSV row of fly()'s columns, east/north from (lat0, lon0).
+void write_row(std::ostream& out, double t, const Aircraft& ac, const dynamics::Environment& env,
+               double turned_deg, double lat0, double lon0) {
+  const auto& s = ac.state();
+  const auto c = atmosphere::conditions(s.position.h_m, env.dT_K);
+  const auto& r = ac.last_step();
+  const double east_nm = units::m_to_nm(units::wrap_pi(s.position.lon_rad - lon0) *
+                                        std::cos(lat0) * kMeanEarthRadius_m);
+  const double north_nm = units::m_to_nm((s.position.lat_rad - lat0) * kMeanEarthRadius_m);
+  const double target =
+      r.speed_unit == control::SpeedUnit::cas ? units::mps_to_kt(r.speed_target) : r.speed_target;
+  char line[480];
+  std::snprintf(
+      line, sizeof line,
+      "%.2f,%.2f,%.3f,%.5f,%.1f,%.5f,%.3f,%.3f,%.3f,%d,%.4f,%.4f,%.7f,%.7f,%.5f,%.1f,%.3f,%.4f,"
+      "%.4f\n",
+      t, units::m_to_ft(s.position.h_m), units::mps_to_kt(atmosphere::tas_to_cas(s.tas_mps, c)),
+      s.tas_mps / c.a_mps, units::mps_to_fpm(s.tas_mps * std::sin(s.gamma_rad)), r.cl,
+      r.thrust_N / 1000, r.thrust_max_N / 1000, r.thrust_idle_N / 1000,
+      control::region_number(r.region), units::rad_to_deg(s.psi_rad), units::rad_to_deg(s.phi_rad),
+      units::rad_to_deg(s.position.lat_rad), units::rad_to_deg(s.position.lon_rad), target,
+      s.mass_kg, turned_deg, east_nm, north_nm);
+  out << line;
+}
+
+/// A hold at a fix (40N 75W), inbound 360, right turns, ICAO 1 min legs and 230 kt at 10,000 ft,
+/// entered from 15 nm south-south-west on 030 at 250 kt (direct entry), in a 50 kt wind blowing
+/// from `from_deg`, for 30 min.
+void fly_hold(const AircraftModel& model, double from_deg, const std::filesystem::path& csv) {
+  const dynamics::WindField wind =
+      dynamics::WindField::constant(units::deg_to_rad(from_deg), kt_to_mps(50));
+  dynamics::Environment env;
+  env.wind = &wind;
+  const nav::LatLon fix{units::deg_to_rad(40.0), units::deg_to_rad(-75.0)};
+  const nav::LatLon start = nav::rhumb_direct(fix, units::deg_to_rad(210), units::nm_to_m(15));
+  dynamics::AircraftState x;
+  x.position = {start.lat_rad, start.lon_rad, ft_to_m(10000)};
+  x.psi_rad = units::deg_to_rad(30);
+  x.mass_kg = model.type().m_ref_kg;
+  x.tas_mps = atmosphere::cas_to_tas(kt_to_mps(250), x.position.h_m);
+  Aircraft ac(model, x, env);
+  guidance::RouteGuidance g(guidance::NavConfig{}, "HOLD1", model.dt_s());
+  guidance::HoldSpec spec;
+  spec.fix.id = "HOLDX";
+  spec.fix.pos = fix;
+  spec.inbound_course_rad = 0;
+  g.manager().hold_at(spec);
+  std::ofstream out(csv);
+  if (!out) throw Error(csv.string() + ": cannot write");
+  out << "t_s,alt_ft,cas_kt,mach,vs_fpm,cl,thrust_kN,thrust_max_kN,thrust_idle_kN,region,"
+         "heading_deg,bank_deg,lat_deg,lon_deg,speed_target,mass_kg,turned_deg,east_nm,north_nm\n";
+  const double dt = model.dt_s();
+  double turned_deg = 0, prev_psi = x.psi_rad;
+  const int n = static_cast<int>(1800 / dt + 0.5);
+  for (int i = 0; i <= n; ++i) {
+    const auto& s = ac.state();
+    turned_deg += units::rad_to_deg(units::wrap_pi(s.psi_rad - prev_psi));
+    prev_psi = s.psi_rad;
+    write_row(out, i * dt, ac, env, turned_deg, fix.lat_rad, fix.lon_rad);
+    if (i == n) break;
+    g.update(ac, env);
+    if (ac.step(env) != dynamics::StepStatus::ok)
+      throw Error("hold: the dynamics returned a non-finite state at t = " + std::to_string(i * dt));
+  }
+}
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> v;
   std::stringstream ss(s);
@@ -292,6 +362,23 @@ int main(int argc, char** argv) {
               << sc.title << "\"\n";
         std::cout << "wrote " << (std::filesystem::path(out_dir) / (stem + ".csv")).string()
                   << "\n";
+      }
+      if (it->second.engine_type != perf::EngineType::jet) continue;
+      for (const double from : {0.0, 90.0, 180.0, 270.0}) {
+        char id[32], title[160];
+        std::snprintf(id, sizeof id, "hold_wind_%03.0f", from);
+        std::snprintf(title, sizeof title,
+                      "Hold inbound 360 R, 1 min, 230 kt at 10,000 ft, wind %03.0f/50 kt "
+                      "(seed 8.3.3; fix at 0,0)",
+                      from);
+        const std::string stem = code + "_" + id;
+        if (list) {
+          std::cout << stem << "  " << title << "\n";
+          continue;
+        }
+        fly_hold(model, from, std::filesystem::path(out_dir) / (stem + ".csv"));
+        index << stem << ".csv," << code << "," << id << ",hold,\"" << code << ": " << title
+              << "\"\n";
       }
     }
   } catch (const std::exception& e) {

@@ -116,6 +116,8 @@ class RouteManager {
   /// INTERCEPT with no heading: the vector held now (the heading-hold target, or the present
   /// heading when following or capturing).
   InterceptReport capture_vectored(const GuidanceInput& now);
+  /// The heading a vectored capture holds (after capture_vectored()), or the heading hold's.
+  double vector_rad() const { return hold_psi_rad_; }
   /// DIRECT to a fix of the route by id: DF to it, then the route from there. false when the
   /// id is not on the route (the caller then uses direct_to_off_route).
   bool direct_to(const std::string& id);

@@ -166,7 +166,7 @@ void parse_speed_restriction(std::string_view text, Constraints& c) {
   c.mach_max.reset();
 }
 
-Route parse_route(std::string_view text, const nav::NavDatabase& db) {
+Route parse_route(std::string_view text, const nav::NavDatabase& db, CourseReference courses) {
   std::string norm(text);
   for (char& c : norm)
     if (c == '\t' || c == '\r' || c == '\n') c = ' ';
@@ -257,6 +257,9 @@ Route parse_route(std::string_view text, const nav::NavDatabase& db) {
         set_type(LegType::CF);
         try {
           leg.course_rad = parse_course_deg(o.substr(2), "CF course");
+          if (courses == CourseReference::magnetic)
+            leg.course_rad = nav::magnetic_to_true_rad(
+                leg.course_rad, nav::variation_at(db, wp.pos).value_or(0.0));
         } catch (const Error& e) {
           throw where("option", e.what());
         }
@@ -281,10 +284,17 @@ Route parse_route(std::string_view text, const nav::NavDatabase& db) {
         std::string_view args = o.substr(2);
         if (args.empty()) continue;
         if (args[0] != '=') throw where("option", "'" + std::string(o) + "': HM[=course,L|R,leg]");
-        const std::vector<std::string_view> f = split(args.substr(1), ',', false);
+        // ',' as in files, or ';' (the control socket splits arguments at commas).
+        const char sep = args.find(';') != std::string_view::npos ? ';' : ',';
+        const std::vector<std::string_view> f = split(args.substr(1), sep, false);
         try {
           if (f.size() > 3) throw Error("more than course,turn,leg");
-          if (!f[0].empty()) leg.course_rad = parse_course_deg(f[0], "HM inbound course");
+          if (!f[0].empty()) {
+            leg.course_rad = parse_course_deg(f[0], "HM inbound course");
+            if (courses == CourseReference::magnetic)
+              leg.course_rad = nav::magnetic_to_true_rad(
+                  leg.course_rad, nav::variation_at(db, wp.pos).value_or(0.0));
+          }
           if (f.size() >= 2) {
             if (f[1] != "L" && f[1] != "R")
               throw Error("HM turn '" + std::string(f[1]) + "' is not L or R");

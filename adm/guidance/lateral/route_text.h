@@ -20,12 +20,15 @@
 ///   option  := "FO"                 fly-over (default fly-by; runway thresholds: fly-over)
 ///            | "IF"                 initial-fix capture of the route (first token only, 12.7)
 ///            | "DF"                 a direct-to-fix leg (from wherever the aircraft is)
-///            | "CF" ddd             course to fix on TRUE course ddd deg, e.g. DPK:CF270
+///            | "CF" ddd             course to fix on course ddd deg (true, or magnetic: see
+///                                   parse_route's CourseReference), e.g. DPK:CF270
 ///            | "RF" ("L"|"R") "@" centre    radius to fix round the centre fix, turning left or
 ///                                   right, e.g. DPK:RFR@CCC
-///            | "HM" [ "=" [course] [ "," ("L"|"R") [ "," leg ] ] ]
-///                                   hold to manual termination at the fix: inbound TRUE
-///                                   course (empty: as flown), turn (default R), leg minutes
+///            | "HM" [ "=" [course] [ sep ("L"|"R") [ sep leg ] ] ]   sep: "," or ";" (the
+///                                   control socket and scenario files split arguments at
+///                                   ",": write ";" there)
+///                                   hold to manual termination at the fix: inbound
+///                                   course as CF's (empty: as flown), turn (default R), leg minutes
 ///                                   (1.5) or distance (5NM); e.g. DPK:HM=270,L,1.5
 ///            | "A" ft ["+"|"-"] | "FL" nnn ["+"|"-"] | "S" kt   (the older option forms of
 ///                                   the altitude and the CAS, kept for compatibility)
@@ -35,6 +38,7 @@
 /// returned on error. Units: SI out, angles true [rad].
 /// Tests: tests/adm/route_text_test.cpp.
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -43,7 +47,12 @@
 
 namespace tgf::guidance {
 
-Route parse_route(std::string_view text, const nav::NavDatabase& db);
+/// Which north the CF and HM courses of the text are given from.
+enum class CourseReference : std::uint8_t { true_north, magnetic };
+/// With CourseReference::magnetic the CF and HM courses are magnetic, turned true with the
+/// variation at their fix (nav::variation_at(); none near: as true).
+Route parse_route(std::string_view text, const nav::NavDatabase& db,
+                  CourseReference courses = CourseReference::true_north);
 
 /// A waypoint by id: the nav database's (fix, navaid, airport, AIRPORT/RWY), else a
 /// fix-radial-distance "BASErrrddd" (ICAO FRD form, e.g. JFK090020: radial 090, 20 nm): from a
