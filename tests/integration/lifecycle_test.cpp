@@ -88,6 +88,7 @@ TEST(Lifecycle, YamlScenarioAircraftAndCommandsRunOnTime) {
   TempDir dir;
   const auto yaml =
       dir.write("timed.yaml",
+                "environment: {headings: true}\n"  // the trace's heading is true
                 "aircraft:\n"
                 "  - {callsign: YML1, type: B738, lat: 40, lon: -73, heading_deg: 90, "
                 "alt: FL200, speed: 280, time: \"00:00:03\"}\n"

@@ -28,6 +28,13 @@ bool is_ok(const std::string& reply) {
 }
 
 // Waits for the first ESPDU of `cs` and returns how many have come so far.
+// The HDG tests compare the DIS (true) heading with the commanded one: headings true (the
+// shipped New York nav data would make them magnetic, 13 deg apart; magnetic_commands_test).
+RigOptions true_headings(RigOptions o) {
+  o.scenario_yaml = "name: itest\nenvironment: {headings: true}\n";
+  return o;
+}
+
 std::size_t wait_heard(ServerRig& rig, const std::string& cs) {
   EXPECT_TRUE(eventually([&] { return rig.dis.count(cs) > 0; })) << cs << " never heard on DIS";
   return rig.dis.count(cs);
@@ -63,7 +70,7 @@ void expect_turn(ServerRig& rig, const std::string& cs, const std::string& comma
 }
 
 TEST(PilotCommands, HdgTurnsTheShorterWayAndSettles) {
-  ServerRig rig(rig_at(20));
+  ServerRig rig(true_headings(rig_at(20)));
   ASSERT_TRUE(rig.ok()) << rig.failure;
   ASSERT_TRUE(is_ok(rig.control->request("CRE TURN1 A320 40.0 -73.0 90 10000 250")));
   wait_heard(rig, "TURN1");
@@ -73,7 +80,7 @@ TEST(PilotCommands, HdgTurnsTheShorterWayAndSettles) {
 }
 
 TEST(PilotCommands, HdgWithLeftOrRightTurnsTheLongWayWhenTold) {
-  ServerRig rig(rig_at(20));
+  ServerRig rig(true_headings(rig_at(20)));
   ASSERT_TRUE(rig.ok()) << rig.failure;
   ASSERT_TRUE(is_ok(rig.control->request("CRE TURN2 A320 40.0 -73.0 90 10000 250")));
   wait_heard(rig, "TURN2");
