@@ -266,7 +266,7 @@ bool route_token(std::string_view text, ArgValue& out, std::string& why) {
   }
   for (const char ch : u) {
     const auto c = static_cast<unsigned char>(ch);
-    if (!(std::isupper(c) || std::isdigit(c) || std::string_view("_/:.+-=@").find(ch) !=
+    if (!(std::isupper(c) || std::isdigit(c) || std::string_view("_/:.+-=@;").find(ch) !=
                                                     std::string_view::npos)) {
       why = quoted(text) + " is not a route token (a waypoint with /restrictions and :options, "
                            "e.g. JFK090020/A5000/210)";

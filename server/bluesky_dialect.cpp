@@ -244,7 +244,8 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     r.skip = k;
     return r;
   }
-  const CommandSpec* spec = find_command(verb);
+  // BlueSky's bare HOLD pauses the simulation; with arguments it is tgf's holding pattern.
+  const CommandSpec* spec = find_command(verb == "HOLD" && words.size() == 1 ? "PAUSE" : verb);
   if (spec == nullptr) {
     r.skip = SkipKind::unknown;
     return r;
@@ -259,7 +260,7 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
   }
   spec = find_command_form(spec->verb, args.size());  // CRE's position or runway form
   if (spec->verb == "PAUSE" || spec->verb == "OP") {
-    args.clear();  // BlueSky's HOLD/OP take no arguments
+    args.clear();  // BlueSky's OP takes no arguments
   } else if (spec->verb == "DEFWPT" && args.size() == 4) {
     r.notes.push_back(fmt::format("DEFWPT type '{}' ignored (tgf waypoints have no type)",
                                   args[3]));

@@ -71,10 +71,16 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
     if (root["name"]) s.name = root["name"].text();
 
     if (const Field env = root["environment"]) {
-      env.allow_keys({"isa_dev_K", "winds", "navigation", "speed_limit_250kt", "cre_speed"});
+      env.allow_keys({"isa_dev_K", "winds", "navigation", "speed_limit_250kt", "cre_speed",
+                      "headings"});
       if (env["speed_limit_250kt"]) s.speed_limit_250kt = env["speed_limit_250kt"].boolean();
       if (env["cre_speed"]) s.cre_speed = env["cre_speed"].choice(kCreSpeedNames);
       if (env["navigation"]) navigation(env["navigation"], s.nav);
+      if (const Field h = env["headings"]) {
+        const std::string v = h.text();
+        if (v != "magnetic" && v != "true") h.fail("'" + v + "' is neither magnetic nor true");
+        s.headings_magnetic = v == "magnetic";
+      }
       if (env["isa_dev_K"]) s.isa_dev_K = env["isa_dev_K"].number(-60.0, 60.0, "K");
       if (const Field winds = env["winds"]) {
         std::set<double> seen;
@@ -186,6 +192,7 @@ Scenario load_scenario_file(const std::filesystem::path& path, bool strict) {
     s.lenient = !strict;
     s.cre_speed = CreSpeed::selected;  // BlueSky's CRE: the speed is the selected speed
     s.source = source;
+    s.headings_magnetic = false;  // BlueSky's headings are true
     return s;
   }
   if (ext == ".yaml" || ext == ".yml") {

@@ -54,6 +54,9 @@ struct Scenario {
   bool speed_limit_250kt = true;
   /// environment.cre_speed (YAML; default initial); a .scn keeps BlueSky's meaning (selected).
   CreSpeed cre_speed = CreSpeed::initial;
+  /// environment.headings: magnetic (the default of YAML scenarios and of the control socket)
+  /// or true (every heading and course true; a .scn file's, as in BlueSky).
+  bool headings_magnetic = true;
   std::vector<ScenarioEntry> entries;  ///< sorted by time (stable)
   std::vector<std::string> warnings;   ///< skipped lines of a .scn
   std::string summary;                 ///< a .scn's summary line (lines read, run, skipped)

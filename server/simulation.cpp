@@ -104,6 +104,7 @@ void Simulation::load(const Scenario& scenario) {
   airspace_.nav_overrides = scenario.nav_overrides;
   airspace_.speed_limit_250kt = scenario.speed_limit_250kt;
   airspace_.cre_speed = scenario.cre_speed;
+  airspace_.headings_magnetic = scenario.headings_magnetic;
   airspace_.wind_layers = scenario.winds;
   airspace_.wind = airspace_.wind_layers.empty() ? dynamics::WindField{}
                                                  : dynamics::WindField(airspace_.wind_layers);

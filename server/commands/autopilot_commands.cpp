@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
+#include "adm/navigation/magnetic.h"
 #include "adm/performance/performance.h"
 #include "core/units.h"
 
@@ -30,8 +32,12 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
   Reply error;
   Flight* f = find_flight(ctx, c.callsign, error);
   if (!f) return error;
-  f->aircraft.command_heading(c.hdg_rad, turn_of(c.turn));
-  f->guidance.manager().hold_heading(c.hdg_rad, turn_of(c.turn));  // leaves the route
+  // ATC headings are magnetic where the nav data give a variation (Airspace::headings_magnetic).
+  const auto& pos = f->aircraft.state().position;
+  const double var = ctx.airspace.variation_rad({pos.lat_rad, pos.lon_rad});
+  const double psi = nav::magnetic_to_true_rad(c.hdg_rad, var);
+  f->aircraft.command_heading(psi, turn_of(c.turn));
+  f->guidance.manager().hold_heading(psi, turn_of(c.turn));  // leaves the route
   // Before 400 ft the aircraft holds the runway course (aircraft.h): fly the heading after that.
   const FlightPhase p = f->aircraft.phase();
   const bool departing = p == FlightPhase::parked || p == FlightPhase::takeoff_roll ||
@@ -42,7 +48,12 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
                 c.turn == TurnDirection::left    ? " left"
                 : c.turn == TurnDirection::right ? " right"
                                                  : "",
-                departing ? " after take-off (from 400 ft)" : "");
+                var != 0.0 ? " magnetic" : "");
+  if (var != 0.0)
+    std::snprintf(b + std::strlen(b), sizeof b - std::strlen(b), " (%03.0f true)",
+                  rad_to_deg(psi));
+  if (departing)
+    std::snprintf(b + std::strlen(b), sizeof b - std::strlen(b), " after take-off (from 400 ft)");
   return Reply::success(b);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The route verbs (seed 8.3; command_spec.cpp has their declarations): DEFWPT, ADDWPT, ROUTE,
-/// DIRECT, CROSS, CAPTURE, INTERCEPT, ILS. The
+/// DIRECT, CROSS, CAPTURE, INTERCEPT, ILS, GOAROUND, HOLD. The
 /// crossing restrictions of ADDWPT, ROUTE and CROSS are flown by the flight's
 /// vertical::VerticalGuidance. Tested in tests/server/route_commands_test.cpp.
 
@@ -19,5 +19,6 @@ Reply capture_route(const CaptureRoute& c, SimulationContext& ctx);
 Reply intercept_route(const InterceptRoute& c, SimulationContext& ctx);
 Reply fly_ils(const FlyIls& c, SimulationContext& ctx);
 Reply go_around(const GoAround& c, SimulationContext& ctx);
+Reply hold_at(const HoldAtFix& c, SimulationContext& ctx);
 
 }  // namespace tgf::server::commands

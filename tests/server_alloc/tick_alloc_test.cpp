@@ -69,6 +69,7 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
   expect_ok(sim.apply(DefineWaypoint{"VA1", deg_to_rad(40.5), deg_to_rad(-73.0)}), "DEFWPT");
   expect_ok(sim.apply(DefineWaypoint{"VA2", deg_to_rad(41.0), deg_to_rad(-72.5)}), "DEFWPT");
   const long creating0 = g_allocations.load();
+  expect_ok(sim.apply(DefineWaypoint{"ALCFIX", deg_to_rad(40.5), deg_to_rad(-73.0)}), "DEFWPT");
   for (int i = 0; i < kAircraft; ++i) {
     const int k = i % 6;
     CreateAircraft cre{.callsign = "ALC" + std::to_string(i),
@@ -95,6 +96,10 @@ TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
     if (i % 7 == 3)
       expect_ok(sim.apply(AssignRoute{cre.callsign, {"VA1/A3000", "VA2/FL100/FL340"}}),
                 "ROUTE");
+    if (i % 7 == 4)  // a hold: entry, racetrack and the holding speed (RouteGuidance)
+      expect_ok(sim.apply(HoldAtFix{cre.callsign, "ALCFIX", std::nullopt, std::nullopt,
+                                    std::nullopt}),
+                "HOLD");
     expect_ok(sim.apply(SetSquawk{cre.callsign, static_cast<std::uint16_t>(01000 + i)}), "SQ");
   }
   expect_ok(sim.apply(SetWind{0, 0, std::nullopt, deg_to_rad(270), kt_to_mps(30)}), "WIND");
