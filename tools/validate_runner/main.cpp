@@ -3,7 +3,8 @@
 /// Flies the verification scenarios of the seed's chapter 12 (constant-CAS climb and descent,
 /// Mach/CAS descent and CAS/Mach climb, level speed changes at 10,000 ft and FL300, a climb with
 /// speed changes, a commanded vertical speed, a 100-degree turn) and a departure from a runway
-/// (seed 5.2.2, 12.11.1) with aircraft of the open fleet,
+/// (seed 5.2.2, 12.11.1) and an ILS arrival to a runway of the nav data (default KJFK/04L of
+/// config/navdata; seed 5.2.3, 12.11.2) with aircraft of the open fleet,
 /// in fast time, and writes one CSV time history per scenario and type into DIR (default
 /// build/validation), plus DIR/index.csv (file, type, scenario, title, kind). tools/validate
 /// renders the CSVs as PNG strip charts like the seed's figures (docs/validation.md). The jets also
@@ -19,6 +20,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,7 +28,9 @@
 #include "adm/aircraft.h"
 #include "adm/atmosphere.h"
 #include "adm/dynamics/wind_field.h"
+#include "adm/guidance/localizer.h"
 #include "adm/guidance/route_guidance.h"
+#include "adm/navigation/nav_database.h"
 #include "core/error.h"
 #include "adm/performance/fleet_loader.h"
 #include "adm/performance/performance.h"
@@ -218,6 +222,41 @@ std::vector<Scenario> scenarios_for(const perf::AircraftType& t) {
   return s;
 }
 
+constexpr const char* kTerminalHeader =
+    "t_s,alt_ft,cas_kt,mach,vs_fpm,cl,thrust_kN,thrust_max_kN,thrust_idle_kN,region,"
+    "heading_deg,bank_deg,lat_deg,lon_deg,speed_target,mass_kg,turned_deg,east_nm,north_nm,"
+    "dist_nm,config,gear_down,phase\n";
+
+/// One CSV row of the 23 columns of fly() (header kTerminalHeader): east/north from (lat0, lon0),
+/// dist_nm the plot's distance axis.
+void write_terminal_row(std::ostream& out, double t, const Aircraft& ac,
+                        const dynamics::Environment& env, double turned_deg, double lat0,
+                        double lon0, double dist_nm) {
+  const auto& s = ac.state();
+  const auto c = atmosphere::conditions(s.position.h_m, env.dT_K);
+  const auto& r = ac.last_step();
+  // Local east/north from the start (equirectangular; plots only) [nm].
+  const double east_nm = units::m_to_nm(units::wrap_pi(s.position.lon_rad - lon0) *
+                                        std::cos(lat0) * kMeanEarthRadius_m);
+  const double north_nm = units::m_to_nm((s.position.lat_rad - lat0) * kMeanEarthRadius_m);
+  char line[560];
+  const double target =
+      r.speed_unit == control::SpeedUnit::cas ? units::mps_to_kt(r.speed_target) : r.speed_target;
+  std::snprintf(
+      line, sizeof line,
+      "%.2f,%.2f,%.3f,%.5f,%.1f,%.5f,%.3f,%.3f,%.3f,%d,%.4f,%.4f,%.7f,%.7f,%.5f,%.1f,%.3f,%.4f,"
+      "%.4f,%.4f,%d,%d,%d\n",
+      t, units::m_to_ft(s.position.h_m), units::mps_to_kt(atmosphere::tas_to_cas(s.tas_mps, c)),
+      s.tas_mps / c.a_mps, units::mps_to_fpm(s.tas_mps * std::sin(s.gamma_rad)), r.cl,
+      r.thrust_N / 1000, r.thrust_max_N / 1000, r.thrust_idle_N / 1000,
+      control::region_number(r.region), units::rad_to_deg(s.psi_rad),
+      units::rad_to_deg(s.phi_rad), units::rad_to_deg(s.position.lat_rad),
+      units::rad_to_deg(s.position.lon_rad), target, s.mass_kg, turned_deg, east_nm, north_nm,
+      dist_nm, perf::index(r.config), r.gear_down ? 1 : 0,
+      static_cast<int>(ac.phase()));
+  out << line;
+}
+
 void fly(const AircraftModel& model, const Scenario& sc, const std::filesystem::path& csv) {
   dynamics::Environment env;
   dynamics::AircraftState x;
@@ -232,9 +271,7 @@ void fly(const AircraftModel& model, const Scenario& sc, const std::filesystem::
                              : Aircraft(model, x, env);
   std::ofstream out(csv);
   if (!out) throw Error(csv.string() + ": cannot write");
-  out << "t_s,alt_ft,cas_kt,mach,vs_fpm,cl,thrust_kN,thrust_max_kN,thrust_idle_kN,region,"
-         "heading_deg,bank_deg,lat_deg,lon_deg,speed_target,mass_kg,turned_deg,east_nm,north_nm,"
-         "dist_nm,config,gear_down,phase\n";
+  out << kTerminalHeader;
   size_t next = 0;
   const double dt = model.dt_s();
   double turned_deg = 0, prev_psi = x.psi_rad;  // signed heading change flown (+ right)
@@ -245,31 +282,10 @@ void fly(const AircraftModel& model, const Scenario& sc, const std::filesystem::
     const double t = i * dt;
     while (next < sc.events.size() && sc.events[next].t_s <= t + 1e-9) sc.events[next++].apply(ac);
     const auto& s = ac.state();
-    const auto c = atmosphere::conditions(s.position.h_m, env.dT_K);
-    const auto& r = ac.last_step();
     turned_deg += units::rad_to_deg(units::wrap_pi(s.psi_rad - prev_psi));
     prev_psi = s.psi_rad;
-    // Local east/north from the start (equirectangular; plots only) [nm].
-    const double east_nm = units::m_to_nm(units::wrap_pi(s.position.lon_rad - lon0) *
-                                          std::cos(lat0) * kMeanEarthRadius_m);
-    const double north_nm = units::m_to_nm((s.position.lat_rad - lat0) * kMeanEarthRadius_m);
-    char line[560];
-    const double target =
-        r.speed_unit == control::SpeedUnit::cas ? units::mps_to_kt(r.speed_target) : r.speed_target;
-    std::snprintf(
-        line, sizeof line,
-        "%.2f,%.2f,%.3f,%.5f,%.1f,%.5f,%.3f,%.3f,%.3f,%d,%.4f,%.4f,%.7f,%.7f,%.5f,%.1f,%.3f,%.4f,"
-        "%.4f,%.4f,%d,%d,%d\n",
-        t, units::m_to_ft(s.position.h_m), units::mps_to_kt(atmosphere::tas_to_cas(s.tas_mps, c)),
-        s.tas_mps / c.a_mps, units::mps_to_fpm(s.tas_mps * std::sin(s.gamma_rad)), r.cl,
-        r.thrust_N / 1000, r.thrust_max_N / 1000, r.thrust_idle_N / 1000,
-        control::region_number(r.region), units::rad_to_deg(s.psi_rad),
-        units::rad_to_deg(s.phi_rad), units::rad_to_deg(s.position.lat_rad),
-        units::rad_to_deg(s.position.lon_rad), target, s.mass_kg, turned_deg, east_nm, north_nm,
-        units::m_to_nm(dist_m), perf::index(r.config), r.gear_down ? 1 : 0,
-        static_cast<int>(ac.phase()));
+    write_terminal_row(out, t, ac, env, turned_deg, lat0, lon0, units::m_to_nm(dist_m));
     dist_m += dt * s.tas_mps * std::cos(s.gamma_rad);  // calm air: ground speed = TAS cos(gamma)
-    out << line;
     if (i < n && ac.step(env) != dynamics::StepStatus::ok)
       throw Error(sc.id + ": the dynamics returned a non-finite state at t = " + std::to_string(t));
   }
@@ -341,6 +357,68 @@ void fly_hold(const AircraftModel& model, double from_deg, const std::filesystem
   }
 }
 
+/// The speed a pilot flies level toward the final approach fix before the glide slope: 180 kt
+/// for the jets (the usual ATC "180 kt to the marker"), 160 kt for the turboprop, 90 kt for the
+/// piston.
+double intercept_cas_kt(const perf::AircraftType& t) {
+  switch (t.engine_type) {
+    case perf::EngineType::jet:
+      return 180;
+    case perf::EngineType::turboprop:
+      return 160;
+    case perf::EngineType::piston:
+      return 90;
+  }
+  return 180;
+}
+
+/// An ILS arrival (seed 5.2.3 Regions 9-11, 12.11.2) to loc: level at 3,000 ft above the runway
+/// and cas_kt, 13 nm before the threshold and 1 nm right of the final course on a 30 deg
+/// intercept heading (the localizer is met about 2 nm later, outside the final approach fix,
+/// and the glide slope from below about 9.4 nm out), cleared for the ILS as the server's ILS
+/// verb does (Aircraft::command_ils, RouteGuidance::ils_approach), flown until
+/// rollout_finished(). The CSV has fly()'s columns; dist_nm is along the course from the
+/// threshold (- before it), east/north from the threshold.
+void fly_arrival(const AircraftModel& model, const guidance::Localizer& loc, double cas_kt,
+                 const std::filesystem::path& csv) {
+  dynamics::Environment env;
+  const double course = loc.course_rad;
+  const nav::LatLon outer =
+      nav::rhumb_direct(loc.threshold, course + std::numbers::pi, units::nm_to_m(13.0));
+  const nav::LatLon p = nav::rhumb_direct(outer, course + 0.5 * std::numbers::pi, units::nm_to_m(1.0));
+  dynamics::AircraftState x;
+  x.position = {p.lat_rad, p.lon_rad, loc.elev_m + ft_to_m(3000)};
+  x.psi_rad = units::wrap_2pi(course - units::deg_to_rad(30.0));
+  x.mass_kg = model.type().m_ref_kg;
+  x.tas_mps = atmosphere::cas_to_tas(kt_to_mps(cas_kt), x.position.h_m);
+  Aircraft ac(model, x, env);
+  ac.command_speed_cas(kt_to_mps(cas_kt));
+  ac.command_heading(x.psi_rad);
+  guidance::RouteGuidance g(guidance::NavConfig{}, "ARR1", model.dt_s());
+  ac.command_ils(loc, loc.gs_angle_rad, loc.tch_m);
+  g.ils_approach(loc, x.psi_rad);
+  std::ofstream out(csv);
+  if (!out) throw Error(csv.string() + ": cannot write");
+  out << kTerminalHeader;
+  const double dt = model.dt_s();
+  double turned_deg = 0, prev_psi = x.psi_rad;
+  const int n = static_cast<int>(1800 / dt + 0.5);
+  for (int i = 0; i <= n; ++i) {
+    const auto& s = ac.state();
+    turned_deg += units::rad_to_deg(units::wrap_pi(s.psi_rad - prev_psi));
+    prev_psi = s.psi_rad;
+    write_terminal_row(out, i * dt, ac, env, turned_deg, loc.threshold.lat_rad,
+                       loc.threshold.lon_rad, units::m_to_nm(ac.distance_past_threshold_m()));
+    if (ac.rollout_finished()) return;
+    g.update(ac, env);
+    if (ac.step(env) != dynamics::StepStatus::ok)
+      throw Error("arrival: the dynamics returned a non-finite state at t = " +
+                  std::to_string(i * dt));
+  }
+  throw Error("arrival " + loc.key + ": the rollout did not finish within 1,800 s (phase " +
+              to_string(ac.phase()) + ")");
+}
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> v;
   std::stringstream ss(s);
@@ -354,12 +432,14 @@ std::vector<std::string> split(const std::string& s) {
 int main(int argc, char** argv) {
   CLI::App app{"tgf-validate: fly the seed's chapter 12 scenarios and write CSV time histories"};
   std::string out_dir = "build/validation", fleet_dir = TGF_FLEET_DIR,
-              types = "A320,B744,AT72,C172";
+              navdata_dir = TGF_NAVDATA_DIR, runway = "KJFK/04L", types = "A320,B744,AT72,C172";
   double dt = 0.5;
   bool list = false;
   app.add_option("--out", out_dir, "output folder (created)");
   app.add_option("--fleet", fleet_dir, "open fleet folder (config/aircraft)");
   app.add_option("--types", types, "comma-separated ICAO types");
+  app.add_option("--navdata", navdata_dir, "nav data folder (config/navdata) for the arrival");
+  app.add_option("--runway", runway, "AIRPORT/RWY of the nav data the arrival lands on");
   app.add_option("--dt", dt, "simulation step [s] (seed: 0.5)")->check(CLI::Range(0.01, 2.0));
   app.add_flag("--list", list, "print the scenarios and exit");
   CLI11_PARSE(app, argc, argv);
@@ -367,6 +447,10 @@ int main(int argc, char** argv) {
     std::map<std::string, perf::AircraftType> fleet;
     for (auto& t : perf::load_fleet_directory(fleet_dir)) fleet.emplace(t.code, std::move(t));
     const perf::GlobalParams g;
+    const nav::NavDatabase navdb = nav::load_navdata_directory(navdata_dir);
+    const auto loc = guidance::find_localizer(navdb, runway);
+    if (!loc) throw Error("--runway: '" + runway + "' is not a runway of " + navdata_dir);
+    if (!loc->ils) throw Error("--runway: " + loc->key + " has no ILS (nav data)");
     std::filesystem::create_directories(out_dir);
     std::ofstream index(std::filesystem::path(out_dir) / "index.csv");
     index << "file,type,scenario,kind,title\n";
@@ -385,6 +469,23 @@ int main(int argc, char** argv) {
               << sc.title << "\"\n";
         std::cout << "wrote " << (std::filesystem::path(out_dir) / (stem + ".csv")).string()
                   << "\n";
+      }
+      {
+        char title[200];
+        std::snprintf(title, sizeof title,
+                      "Arrival: ILS %s (GS %.1f deg, TCH %.0f ft), 3,000 ft, %.0f kt, 30 deg "
+                      "intercept (seed 5.2.3, 12.11.2)",
+                      loc->key.c_str(), units::rad_to_deg(loc->gs_angle_rad),
+                      units::m_to_ft(loc->tch_m), intercept_cas_kt(it->second));
+        const std::string stem = code + "_arrival";
+        if (list) {
+          std::cout << stem << "  " << title << "\n";
+        } else {
+          fly_arrival(model, *loc, intercept_cas_kt(it->second),
+                      std::filesystem::path(out_dir) / (stem + ".csv"));
+          index << stem << ".csv," << code << ",arrival,arr,\"" << code << ": " << title
+                << "\"\n";
+        }
       }
       if (it->second.engine_type != perf::EngineType::jet) continue;
       for (const double from : {0.0, 90.0, 180.0, 270.0}) {
