@@ -31,9 +31,9 @@
 #include "adm/guidance/localizer.h"
 #include "adm/guidance/route_guidance.h"
 #include "adm/navigation/nav_database.h"
-#include "core/error.h"
 #include "adm/performance/fleet_loader.h"
 #include "adm/performance/performance.h"
+#include "core/error.h"
 
 namespace {
 
@@ -236,8 +236,8 @@ void write_terminal_row(std::ostream& out, double t, const Aircraft& ac,
   const auto c = atmosphere::conditions(s.position.h_m, env.dT_K);
   const auto& r = ac.last_step();
   // Local east/north from the start (equirectangular; plots only) [nm].
-  const double east_nm = units::m_to_nm(units::wrap_pi(s.position.lon_rad - lon0) *
-                                        std::cos(lat0) * kMeanEarthRadius_m);
+  const double east_nm = units::m_to_nm(units::wrap_pi(s.position.lon_rad - lon0) * std::cos(lat0) *
+                                        kMeanEarthRadius_m);
   const double north_nm = units::m_to_nm((s.position.lat_rad - lat0) * kMeanEarthRadius_m);
   char line[560];
   const double target =
@@ -249,10 +249,9 @@ void write_terminal_row(std::ostream& out, double t, const Aircraft& ac,
       t, units::m_to_ft(s.position.h_m), units::mps_to_kt(atmosphere::tas_to_cas(s.tas_mps, c)),
       s.tas_mps / c.a_mps, units::mps_to_fpm(s.tas_mps * std::sin(s.gamma_rad)), r.cl,
       r.thrust_N / 1000, r.thrust_max_N / 1000, r.thrust_idle_N / 1000,
-      control::region_number(r.region), units::rad_to_deg(s.psi_rad),
-      units::rad_to_deg(s.phi_rad), units::rad_to_deg(s.position.lat_rad),
-      units::rad_to_deg(s.position.lon_rad), target, s.mass_kg, turned_deg, east_nm, north_nm,
-      dist_nm, perf::index(r.config), r.gear_down ? 1 : 0,
+      control::region_number(r.region), units::rad_to_deg(s.psi_rad), units::rad_to_deg(s.phi_rad),
+      units::rad_to_deg(s.position.lat_rad), units::rad_to_deg(s.position.lon_rad), target,
+      s.mass_kg, turned_deg, east_nm, north_nm, dist_nm, perf::index(r.config), r.gear_down ? 1 : 0,
       static_cast<int>(ac.phase()));
   out << line;
 }
@@ -385,7 +384,8 @@ void fly_arrival(const AircraftModel& model, const guidance::Localizer& loc, dou
   const double course = loc.course_rad;
   const nav::LatLon outer =
       nav::rhumb_direct(loc.threshold, course + std::numbers::pi, units::nm_to_m(13.0));
-  const nav::LatLon p = nav::rhumb_direct(outer, course + 0.5 * std::numbers::pi, units::nm_to_m(1.0));
+  const nav::LatLon p =
+      nav::rhumb_direct(outer, course + 0.5 * std::numbers::pi, units::nm_to_m(1.0));
   dynamics::AircraftState x;
   x.position = {p.lat_rad, p.lon_rad, loc.elev_m + ft_to_m(3000)};
   x.psi_rad = units::wrap_2pi(course - units::deg_to_rad(30.0));
@@ -483,8 +483,7 @@ int main(int argc, char** argv) {
         } else {
           fly_arrival(model, *loc, intercept_cas_kt(it->second),
                       std::filesystem::path(out_dir) / (stem + ".csv"));
-          index << stem << ".csv," << code << ",arrival,arr,\"" << code << ": " << title
-                << "\"\n";
+          index << stem << ".csv," << code << ",arrival,arr,\"" << code << ": " << title << "\"\n";
         }
       }
       if (it->second.engine_type != perf::EngineType::jet) continue;
