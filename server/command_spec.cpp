@@ -349,7 +349,7 @@ constexpr std::array kTable = {
     .help = "Cross a fix of the route ahead at an altitude (the forms of ADDWPT: 5000, A5000, "
             "B5000, FL100/FL140) and optionally a speed (kt CAS or Mach); replaces that fix's "
             "restriction. Flown from the top of descent on the seed's path (10.3).",
-    .example = "CROSS KLM123 SPY A5000 250"}),
+    .example = "CROSS KLM123 EEL A5000 250"}),
   declare<&commands::capture_route>({
     .verb = "CAPTURE", .group = "Route",
     .args = {arg<&CaptureRoute::callsign>("callsign", A::callsign)},

@@ -35,6 +35,7 @@ struct Flight {
       : callsign(std::move(callsign_)),
         aircraft(model, rwy, mass_kg, env),
         guidance(nav, callsign, model.dt_s()),
+        vertical(model.type(), model.global()),
         dis(dis_settings, entity_number_, entity_type, callsign),
         entity_number(entity_number_),
         runway(std::move(runway_key)) {}

@@ -402,8 +402,11 @@ void Simulation::run() {
       for (auto now = Clock::now(); now < pacer.deadline(); now = Clock::now()) {
         if (stop_requested_.load(std::memory_order_relaxed)) break;
         std::this_thread::sleep_until(std::min(pacer.deadline(), now + kCommandSlice));
+        if (replay_) continue;  // a replay takes every command from its journal
         poll_exercise_control();
+        source_ = "control";
         queue_.drain(*this);
+        source_ = "api";
       }
       if (stop_requested_.load(std::memory_order_relaxed)) break;
     }

@@ -171,7 +171,8 @@ TEST(OutputErrors, ATraceThatCannotBeWrittenIsLoggedOnceAndEndsWithAWholeRow) {
   std::istringstream lines(text);
   std::size_t rows = 0;
   for (std::string line; std::getline(lines, line); ++rows)
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 18) << "row " << rows << ": " << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 21)  // 22 columns (trace_writer.cpp)
+        << "row " << rows << ": " << line;
   EXPECT_GT(rows, 100u);
 }
 

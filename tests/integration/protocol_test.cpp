@@ -115,9 +115,8 @@ TEST_F(Protocol, RouteVerbsCheckTheirArgumentsAndFlyTheRoute) {
   EXPECT_THAT(req("INTERCEPT NOPE"), StartsWith("ERR UNKNOWN_CALLSIGN "));
   EXPECT_THAT(req("INTERCEPT RT1"), AllOf(StartsWith("ERR REJECTED "), HasSubstr("no route")));
   EXPECT_THAT(req("ADDWPT RT1"), StartsWith("ERR ARG_COUNT "));
-  // Waypoint speed constraints are CAS only: a Mach one is refused, not silently dropped.
-  EXPECT_THAT(req("ADDWPT RT1 SPY FL300 M0.78"),
-              AllOf(StartsWith("ERR REJECTED "), HasSubstr("M0.780"), HasSubstr("CAS")));
+  // A Mach restriction is flown (issue 11); one beyond the type's M_MO is refused, not dropped.
+  EXPECT_THAT(req("ADDWPT RT1 SPY FL300 M0.99"), StartsWith("ERR REJECTED "));
   EXPECT_THAT(req("POS RT1"), HasSubstr(" nav heading_hold"));  // the errors changed nothing
 
   // The first waypoint of an empty route is flown to at once.

@@ -73,7 +73,7 @@ TEST(ScopeBrowser, ShowsEveryAircraftAndTurnsOneFromItsCommandLine) {
     std::istringstream in(list.substr(std::string("OK 17 aircraft").size()));
     for (std::string c; in >> c;) callsigns.push_back(c);
   }
-  ASSERT_EQ(callsigns.size(), 12u);
+  ASSERT_EQ(callsigns.size(), 17u);
 
   wd.navigate("http://127.0.0.1:" + std::to_string(scope.http_port) + "/");
   json ts;

@@ -124,9 +124,8 @@ TEST(CommandParser, Waypoints) {
   EXPECT_FALSE(c.alt.has_value());
   ASSERT_TRUE(c.speed.has_value());
   const auto r = parse_as<AssignRoute>("ROUTE KLM123 SPY EEL toppa");
-  // ROUTE's tokens are route text (route_text.h: ':' options, '/' restrictions), kept as typed;
-  // the handler upper-cases them.
-  EXPECT_EQ(r.waypoints, (std::vector<std::string>{"SPY", "EEL", "toppa"}));
+  // ROUTE's tokens are route text (route_text.h: ':' options, '/' restrictions), upper-cased.
+  EXPECT_EQ(r.waypoints, (std::vector<std::string>{"SPY", "EEL", "TOPPA"}));
   EXPECT_EQ(parse_as<AssignRoute>("ROUTE KLM123 SPY:FO EEL:HM=270;L;1.5").waypoints,
             (std::vector<std::string>{"SPY:FO", "EEL:HM=270;L;1.5"}));
   EXPECT_EQ(parse_as<AssignRoute>("RTE KLM123 SPY").waypoints.size(), 1u);

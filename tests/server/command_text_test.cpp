@@ -47,9 +47,9 @@ TEST(CommandText, CanonicalLines) {
   EXPECT_EQ(to_text(parsed("WIND 52 4 * 270 35")), "WIND 52 4 * 270 35");
   EXPECT_EQ(to_text(parsed("DCT KLM1 EEL")), "DIRECT KLM1 EEL");
   EXPECT_EQ(to_text(parsed("FREEZE")), "PAUSE");
-  EXPECT_EQ(to_text(parsed("HOLD KLM1 SPY")), "HOLD KLM1,SPY");
+  EXPECT_EQ(to_text(parsed("HOLD KLM1 SPY")), "HOLD KLM1 SPY");
   EXPECT_EQ(to_text(parsed("HOLD KLM1 SPY,,L")), "HOLD KLM1,SPY,,L");
-  EXPECT_EQ(to_text(parsed("HOLD KLM1 SPY 270 R 1.5")), "HOLD KLM1,SPY,270,R,1.5");
+  EXPECT_EQ(to_text(parsed("HOLD KLM1 SPY 270 R 1.5")), "HOLD KLM1 SPY 270 R 1.5");
   EXPECT_EQ(to_text(parsed("RESUME")), "OP");
   EXPECT_EQ(to_text(parsed("DTMULT 2.5")), "RATE 2.5");
 }

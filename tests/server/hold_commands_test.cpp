@@ -38,6 +38,9 @@ struct Holding {
                   rad_to_deg(s.lon_rad), arrival_deg, alt_ft);
     const Reply r = p.run(cre);
     EXPECT_TRUE(r.ok) << r.message;
+    // A pilot's selected speed (a new aircraft flies its schedule): the hold's limit replaces
+    // it and leaving the hold restores it.
+    EXPECT_TRUE(p.run("SPD CON1 250").ok);
   }
   Flight& flight() { return *p.traffic.find("CON1"); }
   void step() {

@@ -82,10 +82,14 @@ TEST(JournalReplay, EveryJournaledExampleReplaysToTheSameStateBitForBit) {
         setup.push_back("CRE KLM123 A320 52.3 4.76 90 FL240 280");
         setup.push_back("ROUTE KLM123 SPY EEL TOPPA");
       }
+      // As command_table_test.cpp prepares them: GOAROUND needs an approach, TAKEOFF a runway.
+      if (spec.verb == "GOAROUND") setup.push_back("ILS KLM123 KJFK/04L");
+      if (spec.verb == "TAKEOFF") setup.push_back("CRE DAL12 B738 KJFK/22R");
       for (const auto& line : setup) EXPECT_TRUE(sim->apply(parsed(line)).ok) << line;
       for (int i = 0; i < kTicksBefore; ++i) sim->tick();
       // The example at tick kTicksBefore: a replay that applied it one tick off would differ.
-      EXPECT_TRUE(sim->apply(parsed(spec.example)).ok);
+      const Reply applied = sim->apply(parsed(spec.example));
+      EXPECT_TRUE(applied.ok) << spec.example << ": " << applied.message;
       for (int i = 0; i < kTicksAfter; ++i) sim->tick();
       digest = state_digest(sim->flights());
     }
@@ -97,7 +101,8 @@ TEST(JournalReplay, EveryJournaledExampleReplaysToTheSameStateBitForBit) {
     for (int i = 0; i < kTicksBefore + kTicksAfter; ++i) replay->tick();
     EXPECT_EQ(digest_hex(state_digest(replay->flights())), digest_hex(digest));
     EXPECT_FALSE(replay->replay_diverged());
-    EXPECT_EQ(replay->aircraft_count(), spec.verb == "DEL" ? 1u : 2u);
+    EXPECT_EQ(replay->aircraft_count(),
+              spec.verb == "DEL" ? 1u : spec.verb == "TAKEOFF" ? 3u : 2u);
     ++replayed;
   }
   EXPECT_GE(replayed, 21);

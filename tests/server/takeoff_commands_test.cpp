@@ -27,6 +27,7 @@ using namespace units;
 struct Departure : ::testing::Test {
   void SetUp() override {
     p.airspace.navdb = nav::load_navdata_directory(TGF_SOURCE_DIR "/config/navdata");
+    p.airspace.headings_magnetic = false;  // the headings below are true (runway 22R: 211.1)
   }
   Flight& flight(const std::string& cs) {
     Flight* f = p.traffic.find(cs);
@@ -172,7 +173,7 @@ TEST_F(Departure, AHeadingGivenWhileParkedIsFlownFrom400Ft) {
 TEST_F(Departure, ARouteGivenWhileParkedIsFlownFrom400Ft) {
   ASSERT_TRUE(p.run("CRE DAL12 B738 KJFK/22R").ok);
   ASSERT_TRUE(p.run("HDG DAL12 090").ok);  // replaced by the route below
-  ASSERT_TRUE(p.run("ADDWPT DAL12 COL").ok);  // Colts Neck VOR, south-west of KJFK
+  ASSERT_TRUE(p.run("ROUTE DAL12 COL").ok);  // Colts Neck VOR, south-west of KJFK
   ASSERT_TRUE(p.run("TAKEOFF DAL12").ok);
   Flight& f = flight("DAL12");
   fly_until_airborne(f);

@@ -175,7 +175,8 @@ TEST_F(VerticalCommands, BadFixesAndUnflyableRestrictionsAreRefusedAndChangeNoth
   EXPECT_EQ(flight("KLM1").guidance.manager().route().size(), 0u);
   ASSERT_TRUE(p.run("ROUTE KLM1 SPY EEL").ok);
   EXPECT_EQ(p.run("ROUTE KLM1 SPY/A5000 NOWHERE/5000").code, ErrorCode::unknown_waypoint);
-  EXPECT_EQ(p.run("ROUTE KLM1 SPY/A5000/900 EEL").code, ErrorCode::rejected);
+  // 900 kt is outside the route grammar's speeds (route_text.h): a malformed token.
+  EXPECT_EQ(p.run("ROUTE KLM1 SPY/A5000/900 EEL").code, ErrorCode::bad_arg);
   EXPECT_EQ(p.run("CROSS KLM1 NOWHERE 5000").code, ErrorCode::unknown_waypoint);
   EXPECT_EQ(p.run("CROSS KLM1 OFF 5000").code, ErrorCode::rejected);  // not on the route
   EXPECT_EQ(p.run("CROSS KLM2 SPY 5000").code, ErrorCode::unknown_callsign);
