@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -215,15 +216,58 @@ std::size_t Field::choice(std::span<const std::string_view> names) const {
   return static_cast<std::size_t>(it - names.begin());
 }
 
+namespace {
+bool marker_line(std::string_view line, std::string_view marker) {
+  return line.substr(0, 3) == marker && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+}
+
+// The line (0-based) where a second YAML document starts, if any: a '---' after content, or
+// content after a '...'. (yaml-cpp's LoadAll finds them too, but loops forever on some
+// malformed input: "\x2c a- a\n- b\n- b\n", found by the fleet_loader fuzz target.)
+std::optional<int> second_document_line(std::string_view text) {
+  bool content = false, ended = false;
+  std::optional<int> marker;  // a second '---' seen: report the first content line after it
+  int n = 0;
+  for (std::size_t start = 0; start <= text.size(); ++n) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    start = end + 1;
+    const std::size_t first = line.find_first_not_of(" \t");
+    const bool blank = first == std::string_view::npos || line[first] == '#';
+    if (marker_line(line, "---")) {
+      if (content || ended) {
+        if (!marker) marker = n;
+        if (line.find_first_not_of(" \t", 3) != std::string_view::npos) return n;
+        continue;
+      }
+      if (line.find_first_not_of(" \t", 3) != std::string_view::npos) content = true;
+      continue;
+    }
+    if (marker_line(line, "...")) {
+      ended = content || ended;
+      continue;
+    }
+    if (blank || (!content && line[0] == '%')) continue;  // comments, directives
+    if (marker) return n;
+    if (ended) return n;
+    content = true;
+  }
+  return marker;
+}
+}  // namespace
+
 Field parse(std::string_view text, std::string_view source) {
   YAML::Node root;
+  if (const auto line = second_document_line(text)) {
+    YAML::Mark m = YAML::Mark();
+    m.line = *line;
+    m.column = 0;
+    throw Error(where(source, m) + ": a second YAML document ('---'): a file holds one document");
+  }
   try {
-    // LoadAll, not Load: Load silently drops every document after the first.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
-    if (docs.size() > 1)
-      throw Error(where(source, mark_of(docs[1], YAML::Mark())) +
-                  ": a second YAML document ('---'): a file holds one document");
-    if (!docs.empty()) root = docs.front();
+    root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
     throw Error(where(source, e.mark) + ": YAML syntax error: " + e.msg);
   }
