@@ -42,15 +42,27 @@ guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx)
   return nav;
 }
 
+/// The type of a new flight, or nullptr with `error` set: the callsign must be free and the
+/// type known (both CRE forms).
+const perf::AircraftType* new_flight_type(const std::string& callsign, const std::string& type,
+                                          const Traffic& traffic, Reply& error) {
+  if (traffic.find(callsign)) {
+    error = Reply::error(ErrorCode::duplicate, callsign + " is already flying");
+    return nullptr;
+  }
+  const perf::AircraftType* t = traffic.types().find(type);
+  if (!t) error = Reply::error(ErrorCode::unknown_type, "no aircraft type '" + type + "'");
+  return t;
+}
+
 }  // namespace
 
 Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   Traffic& traffic = ctx.traffic;
   const auto& env = ctx.airspace.env;
-  if (traffic.find(c.callsign))
-    return Reply::error(ErrorCode::duplicate, c.callsign + " is already flying");
-  const perf::AircraftType* type = traffic.types().find(c.type);
-  if (!type) return Reply::error(ErrorCode::unknown_type, "no aircraft type '" + c.type + "'");
+  Reply error;
+  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error);
+  if (!type) return error;
   const double mass = type->m_ref_kg;
   const double ceiling = perf::max_altitude_m(*type, mass, env.dT_K);
   if (c.alt_m > ceiling)
@@ -92,10 +104,9 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
 Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
   Traffic& traffic = ctx.traffic;
   const auto& env = ctx.airspace.env;
-  if (traffic.find(c.callsign))
-    return Reply::error(ErrorCode::duplicate, c.callsign + " is already flying");
-  const perf::AircraftType* type = traffic.types().find(c.type);
-  if (!type) return Reply::error(ErrorCode::unknown_type, "no aircraft type '" + c.type + "'");
+  Reply error;
+  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error);
+  if (!type) return error;
   const auto slash = c.runway.find('/');
   if (slash == std::string::npos)
     return Reply::error(ErrorCode::unknown_waypoint,
