@@ -76,11 +76,9 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
       if (env["speed_limit_250kt"]) s.speed_limit_250kt = env["speed_limit_250kt"].boolean();
       if (env["cre_speed"]) s.cre_speed = env["cre_speed"].choice(kCreSpeedNames);
       if (env["navigation"]) navigation(env["navigation"], s.nav);
-      if (const Field h = env["headings"]) {
-        const std::string v = h.text();
-        if (v != "magnetic" && v != "true") h.fail("'" + v + "' is neither magnetic nor true");
-        s.headings_magnetic = v == "magnetic";
-      }
+      if (env["headings"])
+        s.headings_magnetic =
+            env["headings"].choice(kHeadingReferenceNames) == HeadingReference::magnetic;
       if (env["isa_dev_K"]) s.isa_dev_K = env["isa_dev_K"].number(-60.0, 60.0, "K");
       if (const Field winds = env["winds"]) {
         std::set<double> seen;

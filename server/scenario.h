@@ -38,6 +38,11 @@ enum class CreSpeed : std::uint8_t { initial, selected };
 inline constexpr EnumNames<CreSpeed, 2> kCreSpeedNames{
     {{{CreSpeed::initial, "initial"}, {CreSpeed::selected, "selected"}}}};
 
+/// environment.headings: the reference of every heading and course a scenario gives.
+enum class HeadingReference : std::uint8_t { magnetic, true_north };
+inline constexpr EnumNames<HeadingReference, 2> kHeadingReferenceNames{
+    {{{HeadingReference::magnetic, "magnetic"}, {HeadingReference::true_north, "true"}}}};
+
 struct Scenario {
   std::string name;
   /// The file it was read from (its name), which errors and warnings name; empty when parsed

@@ -139,6 +139,12 @@ void resolve_token(ServerConfig& config, const char* env_token) {
   }
 }
 
+void check_setting_combinations(const ServerConfig& config) {
+  if (!config.sim.dis_enabled && !config.sim.record_path.empty())
+    throw Error("trace.record_pcap (--record) records the DIS datagrams sent, but DIS is off "
+                "(dis.enabled false, --no-dis): give one of them");
+}
+
 void load_server_config_file(const std::filesystem::path& path, ServerConfig& config) {
   apply_server_config(read_input_file(path.string(), "server config"), path.filename().string(),
                       path.parent_path(), config);

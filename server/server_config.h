@@ -45,6 +45,9 @@ perf::GlobalParams apply_bank_limits(const ServerConfig& config, perf::GlobalPar
 /// else `env_token` (TGF_TOKEN) when given and not empty. Both a token and a token file is an
 /// error; a token file that is not a small regular file of one line is an error naming it.
 void resolve_token(ServerConfig& config, const char* env_token);
+/// Refuses settings that contradict each other, which would otherwise be silently ignored
+/// (a pcap of the DIS datagrams sent while DIS is off); throws tgf::Error naming both.
+void check_setting_combinations(const ServerConfig& config);
 /// Reads and applies a YAML config file.
 void load_server_config_file(const std::filesystem::path& path, ServerConfig& config);
 /// Splits HOST:PORT; false with `why` ("port '99999' is not 0..65535") when it is not one.

@@ -18,6 +18,25 @@ using tgf::test::g_allocations;
 namespace tgf {
 namespace {
 
+const nav::LatLon kThreshold04L{units::deg_to_rad(40.622), units::deg_to_rad(-73.7856)};
+constexpr double kCourse04L_deg = 31.1;
+
+// An A320 level at `alt_ft` and `cas_kt`, `out_nm` before KJFK 04L's threshold on its extended
+// centreline and `offset_nm` left of it, heading 30 degrees into the localizer.
+dynamics::AircraftState short_final_state(const perf::AircraftType& type, double out_nm,
+                                          double offset_nm, double alt_ft, double cas_kt) {
+  dynamics::AircraftState x =
+      test::level_state(units::ft_to_m(alt_ft), units::kt_to_mps(cas_kt), type.m_ref_kg);
+  const nav::LatLon p = nav::rhumb_direct(
+      nav::rhumb_direct(kThreshold04L, units::deg_to_rad(kCourse04L_deg + 180.0),
+                        units::nm_to_m(out_nm)),
+      units::deg_to_rad(kCourse04L_deg + 270.0), units::nm_to_m(offset_nm));
+  x.position.lat_rad = p.lat_rad;
+  x.position.lon_rad = p.lon_rad;
+  x.psi_rad = units::deg_to_rad(kCourse04L_deg + 30.0);
+  return x;
+}
+
 TEST(AircraftStep, StepDoesNotAllocate) {
   const perf::AircraftType* type = test::fleet_type("A320");
   if (!type)
@@ -59,24 +78,16 @@ TEST(AircraftStep, LocalizerGuidanceDoesNotAllocate) {
     GTEST_FAIL() << "open fleet type A320 missing from " << TGF_SOURCE_DIR << "/config/aircraft";
   const AircraftModel model(*type, test::global_params(), 0.5);
   dynamics::Environment env;
-  const nav::LatLon thr{units::deg_to_rad(40.622), units::deg_to_rad(-73.7856)};
-  const auto loc = guidance::make_localizer("KJFK/04L", thr, units::deg_to_rad(31.1), 3680);
-  dynamics::AircraftState x =
-      test::level_state(units::ft_to_m(3000), units::kt_to_mps(180), type->m_ref_kg);
-  const nav::LatLon p =
-      nav::rhumb_direct(nav::rhumb_direct(thr, units::deg_to_rad(211.1), units::nm_to_m(8)),
-                        units::deg_to_rad(301.1), units::nm_to_m(1.5));
-  x.position.lat_rad = p.lat_rad;
-  x.position.lon_rad = p.lon_rad;
-  x.psi_rad = units::deg_to_rad(61.1);
-  Aircraft ac(model, x, env);
+  const auto loc = guidance::make_localizer("KJFK/04L", kThreshold04L,
+                                            units::deg_to_rad(kCourse04L_deg), 3680);
+  Aircraft ac(model, short_final_state(*type, 8, 1.5, 3000, 180), env);
   guidance::NavConfig cfg;
   cfg.ils_error = true;
   cfg.fte = nav::FteKind::fms;
   cfg.source = guidance::NavSource::gps;
   guidance::RouteGuidance g(cfg, "ALLOC1", 0.5);
   g.update(ac, env);
-  g.ils_approach(loc, units::deg_to_rad(61.1));
+  g.ils_approach(loc, units::deg_to_rad(kCourse04L_deg + 30.0));
   bool on = false;
   const long before = g_allocations.load();
   for (int i = 0; i < 1600; ++i) {
@@ -97,22 +108,14 @@ TEST(AircraftStep, IlsLandingDoesNotAllocate) {
     GTEST_FAIL() << "open fleet type A320 missing from " << TGF_SOURCE_DIR << "/config/aircraft";
   const AircraftModel model(*type, test::global_params(), 0.5);
   dynamics::Environment env;
-  const nav::LatLon thr{units::deg_to_rad(40.622), units::deg_to_rad(-73.7856)};
-  const auto loc = guidance::make_localizer("KJFK/04L", thr, units::deg_to_rad(31.1), 3680);
-  dynamics::AircraftState x =
-      test::level_state(units::ft_to_m(2000), units::kt_to_mps(170), type->m_ref_kg);
-  const nav::LatLon p =
-      nav::rhumb_direct(nav::rhumb_direct(thr, units::deg_to_rad(211.1), units::nm_to_m(9)),
-                        units::deg_to_rad(301.1), units::nm_to_m(1.0));
-  x.position.lat_rad = p.lat_rad;
-  x.position.lon_rad = p.lon_rad;
-  x.psi_rad = units::deg_to_rad(61.1);
-  Aircraft ac(model, x, env);
+  const auto loc = guidance::make_localizer("KJFK/04L", kThreshold04L,
+                                            units::deg_to_rad(kCourse04L_deg), 3680);
+  Aircraft ac(model, short_final_state(*type, 9, 1.0, 2000, 170), env);
   guidance::NavConfig cfg;
   cfg.ils_error = true;
   guidance::RouteGuidance g(cfg, "ALLOC2", 0.5);
   g.update(ac, env);
-  g.ils_approach(loc, units::deg_to_rad(61.1));
+  g.ils_approach(loc, units::deg_to_rad(kCourse04L_deg + 30.0));
   ac.command_ils(loc, loc.gs_angle_rad, loc.tch_m);
   bool approach = false, flare = false;
   const long before = g_allocations.load();

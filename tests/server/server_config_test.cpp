@@ -193,6 +193,22 @@ std::string resolve_error(ServerConfig c, const char* env) {
 }
 }  // namespace
 
+TEST(ServerConfig, RecordingWithDisOffIsRefusedNotIgnored) {
+  ServerConfig c = server::default_server_config();
+  c.sim.record_path = "run.pcap";
+  EXPECT_NO_THROW(server::check_setting_combinations(c));
+  c.sim.dis_enabled = false;
+  try {
+    server::check_setting_combinations(c);
+    ADD_FAILURE() << "--record with --no-dis accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--no-dis"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--record"), std::string::npos) << e.what();
+  }
+  c.sim.record_path.clear();
+  EXPECT_NO_THROW(server::check_setting_combinations(c));
+}
+
 TEST(ServerConfig, TokenComesFromTheOptionTheFileOrTheEnvironment) {
   TokenDir dir;
   ServerConfig c = server::default_server_config();

@@ -1,7 +1,9 @@
-# The built-in default scenario: a dozen aircraft of eleven types around New York JFK
+# The built-in default scenario: seventeen aircraft of eleven types around New York JFK
 # (KJFK, 40.6398 N 73.7789 W): some on routes through the sample nav data (config/navdata/),
-# some on vectors, with timed pilot commands. Positions are illustrative, not charted traffic
-# flows. Format: config/scenarios/README.md.
+# some on vectors, with timed pilot commands; three departures parked on KJFK runways that take
+# off in the first two minutes (then a route or a heading from 400 ft), and two arrivals on a
+# 30 deg intercept heading cleared for the ILS to KJFK 04L. Positions are illustrative, not
+# charted traffic flows. Format: config/scenarios/README.md.
 name: default-kjfk
 environment:
   isa_dev_K: 0
@@ -24,7 +26,21 @@ aircraft:
   - {callsign: PDT301, type: DH8D, lat: 41.15, lon: -73.50, heading_deg: 200, alt: 14000, speed: 230, squawk: 4112}
   - {callsign: EJA77, type: C550, lat: 40.55, lon: -74.30, heading_deg: 70, alt: FL240, speed: 250, squawk: 4113}
   - {callsign: N172SP, type: C172, lat: 40.78, lon: -73.10, heading_deg: 300, alt: 3000, speed: 100, squawk: 1200}
+  # Departures: parked at the threshold (CRE callsign type AIRPORT/RWY), TAKEOFF at `takeoff`.
+  - {callsign: DAL12, type: B738, runway: KJFK/31L, squawk: 4120, takeoff: "00:00:20", cleared_alt: 9000,
+     route: [JFK315020, LGA330012]}
+  - {callsign: JBU105, type: A320, runway: KJFK/22R, squawk: 4121, takeoff: "00:01:00",
+     heading_after_takeoff: 180}
+  - {callsign: PDT455, type: DH8D, runway: KJFK/04L, squawk: 4122, takeoff: "00:01:40", cleared_alt: 5000,
+     route: [JFK045020, DPK]}
+  # Arrivals: 14 and 20 nm from the 04L threshold, 3-4 nm right of the localizer, heading 001
+  # (30 deg to the 031 deg course), cleared for the ILS below.
+  - {callsign: JBU932, type: A320, lat: 40.3963, lon: -73.8879, heading_deg: 1, alt: 3000, speed: 180, squawk: 4130}
+  - {callsign: DAL1440, type: B738, lat: 40.3020, lon: -73.9371, heading_deg: 1, alt: 4000, speed: 220, squawk: 4131}
 commands:
+  - {time: "00:00:05", command: "ILS JBU932 KJFK/04L"}
+  - {time: "00:00:40", command: "ILS DAL1440 KJFK/04L"}
+  - {time: "00:01:30", command: "SPD DAL1440 180"}
   - {time: "00:00:30", command: "ALT DAL401 6000"}
   - {time: "00:01:00", command: "HDG AAL212 270 L"}
   - {time: "00:01:30", command: "SPD BAW117 M0.80"}
