@@ -12,6 +12,9 @@
 ///
 /// Inputs: h_m is pressure (geopotential) altitude [m]; dT_K the ISA offset [K]; speeds [m/s].
 /// Accuracy: Doc 7488 tables within 0.01 %, round trips within 1e-9 (tests/adm/atmosphere_test.cpp).
+/// Speed: the per-step forms avoid std::pow (a Hermite table of p(h), b^3 sqrt(b) for the
+/// impact pressure, a table for its inverse); they agree with the closed forms in `reference`
+/// within 5e-10 relative (p, CAS, Mach) (tests/adm/atmosphere_table_test.cpp).
 
 namespace tgf::atmosphere {
 
@@ -59,6 +62,14 @@ inline double mach_to_tas(double mach, double h_m, double dT_K = 0.0) {
 inline double tas_to_mach(double tas_mps, double h_m, double dT_K = 0.0) {
   return tas_to_mach(tas_mps, conditions(h_m, dT_K));
 }
+
+/// The closed forms with std::pow, as Doc 7488 and BADA 3 write them: what the tables and the
+/// per-step forms above are tested against.
+namespace reference {
+double pressure(double h_m);
+double cas_to_mach(double cas_mps, const Conditions& c);
+double mach_to_cas(double mach, const Conditions& c);
+}  // namespace reference
 
 /// Pressure altitude at which a CAS and a Mach number give the same TAS [m]
 /// (BADA 3 eq. 3.1-27, extended into the isothermal layer). It does not depend on dT.

@@ -99,4 +99,52 @@ void BM_AtmosphereCasToTas(benchmark::State& state) {
 }
 BENCHMARK(BM_AtmosphereCasToTas);
 
+// The closed forms with std::pow that the per-step forms above replace (issue 12): the pair
+// gives the gain of the tables (atmosphere_table.h).
+void BM_AtmosphereReferencePressure(benchmark::State& state) {
+  const Samples& s = samples();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tgf::atmosphere::reference::pressure(s.geodetic[i].h_m));
+    i = (i + 1) % kPoints;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AtmosphereReferencePressure);
+
+void BM_AtmospherePressure(benchmark::State& state) {
+  const Samples& s = samples();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tgf::atmosphere::pressure(s.geodetic[i].h_m));
+    i = (i + 1) % kPoints;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AtmospherePressure);
+
+void BM_AtmosphereReferenceMachToCas(benchmark::State& state) {
+  const Samples& s = samples();
+  const auto c = tgf::atmosphere::conditions(9000.0);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tgf::atmosphere::reference::mach_to_cas(s.cas_mps[i] / 400.0, c));
+    i = (i + 1) % kPoints;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AtmosphereReferenceMachToCas);
+
+void BM_AtmosphereMachToCas(benchmark::State& state) {
+  const Samples& s = samples();
+  const auto c = tgf::atmosphere::conditions(9000.0);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tgf::atmosphere::mach_to_cas(s.cas_mps[i] / 400.0, c));
+    i = (i + 1) % kPoints;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AtmosphereMachToCas);
+
 }  // namespace
