@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "adm/atmosphere.h"
 #include "core/units.h"
@@ -176,22 +177,17 @@ double low_speed_buffet_mach(const AircraftType& t, double mass_kg, double p_Pa,
   const double a = mass_kg * kG0_mps2 / (t.wing_area_m2 * p_Pa * (0.7 / load_factor));
   // f(M) = k M^3 - c M^2 + a: f(0) = a > 0, f falls to its minimum at M* = 2c/(3k) and rises
   // after it, so a positive root exists iff f(M*) <= 0 and the smallest lies in (0, M*].
-  const auto f = [&](double m) { return (k * m - c) * m * m + a; };
-  const double m_star = 2.0 * c / (3.0 * k);
-  if (f(m_star) > 0.0) return kNaN;
-  // Newton's method kept inside the bracket [lo, hi] (f(lo) > 0 >= f(hi)), bisecting when a
-  // step would leave it: a few iterations to full precision, and never the larger root.
-  double lo = 0.0, hi = m_star, m = 0.5 * m_star;
-  for (int i = 0; i < 100; ++i) {
-    const double fm = f(m);
-    (fm > 0.0 ? lo : hi) = m;
-    const double slope = (3.0 * k * m - 2.0 * c) * m;
-    double next = slope != 0.0 ? m - fm / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - m) <= 1e-15 * m_star) return next;
-    m = next;
-  }
-  return m;
+  // In closed form (the trigonometric solution of the cubic, F. Vieta; R. W. D. Nickalls, Math.
+  // Gazette 77, 1993): M = s + 2 s cos(phi/3 - 2 pi/3) with s = c/(3k) = M*/2 and
+  // cos(phi) = 1 - 2x, x = a/(4 k s^3) = f's depth ratio. x > 1: no root. With
+  // phi = 2 asin(sqrt(x)) and A = phi/3, M = 2 s sin(A/2) (sin(A/2) + sqrt(3) cos(A/2)): no
+  // cancellation at small x, and one asin and one sincos instead of a Newton iteration.
+  const double s = c / (3.0 * k);
+  const double x = a / (4.0 * k * s * s * s);
+  if (!(x <= 1.0)) return kNaN;
+  const double half_a = std::asin(std::sqrt(x)) / 3.0;
+  const double sh = std::sin(half_a), ch = std::cos(half_a);
+  return 2.0 * s * sh * (sh + std::numbers::sqrt3 * ch);
 }
 
 double min_speed_cas_mps(const AircraftType& t, const GlobalParams& g, Config cfg, double mass_kg,
@@ -281,7 +277,6 @@ ScheduledSpeed climb_speed(const AircraftType& t, const GlobalParams& g, double 
                            double dT_K) {
   const ProcedureSpeeds& p = procedure(t);
   const double v1 = std::min(p.v_cl1_cas_mps, kt_to_mps(250.0));
-  const double crossover = atmosphere::crossover_altitude(p.v_cl2_cas_mps, p.m_cl);
   const double v_to = g.c_v_min * stall_speed_cas_mps(t, Config::takeoff, mass_kg);
   const auto& inc = g.v_cl_inc_mps;
   double cas = 0.0;
@@ -320,12 +315,13 @@ ScheduledSpeed climb_speed(const AircraftType& t, const GlobalParams& g, double 
     }
   }
   if (h_m < ft(10000)) return {cas, p.m_cl, false};
-  return mach_or_cas(h_m, dT_K, cas, p.m_cl, crossover);
+  // The crossover only where it can govern (a pow and a log: not for every step below it).
+  return mach_or_cas(h_m, dT_K, cas, p.m_cl,
+                     atmosphere::crossover_altitude(p.v_cl2_cas_mps, p.m_cl));
 }
 
 ScheduledSpeed cruise_speed(const AircraftType& t, double h_m, double /*mass_kg*/, double dT_K) {
   const ProcedureSpeeds& p = procedure(t);
-  const double crossover = atmosphere::crossover_altitude(p.v_cr2_cas_mps, p.m_cr);
   const bool jet = t.engine_type == EngineType::jet;
   double cas = 0.0;
   if (h_m < ft(3000)) {
@@ -335,7 +331,8 @@ ScheduledSpeed cruise_speed(const AircraftType& t, double h_m, double /*mass_kg*
   } else if (h_m < ft(jet ? 14000 : 10000)) {
     cas = std::min(p.v_cr1_cas_mps, kt_to_mps(250.0));
   } else {
-    return mach_or_cas(h_m, dT_K, p.v_cr2_cas_mps, p.m_cr, crossover);
+    return mach_or_cas(h_m, dT_K, p.v_cr2_cas_mps, p.m_cr,
+                       atmosphere::crossover_altitude(p.v_cr2_cas_mps, p.m_cr));
   }
   return {cas, p.m_cr, false};
 }
@@ -343,11 +340,12 @@ ScheduledSpeed cruise_speed(const AircraftType& t, double h_m, double /*mass_kg*
 ScheduledSpeed descent_speed(const AircraftType& t, const GlobalParams& g, double h_m,
                              double mass_kg, double dT_K) {
   const ProcedureSpeeds& p = procedure(t);
-  const double crossover = atmosphere::crossover_altitude(p.v_des2_cas_mps, p.m_des);
   const double v_ld = g.c_v_min * stall_speed_cas_mps(t, Config::landing, mass_kg);
   const auto& inc = g.v_des_inc_mps;
   double cas = 0.0;
-  if (h_m >= ft(10000)) return mach_or_cas(h_m, dT_K, p.v_des2_cas_mps, p.m_des, crossover);
+  if (h_m >= ft(10000))
+    return mach_or_cas(h_m, dT_K, p.v_des2_cas_mps, p.m_des,
+                       atmosphere::crossover_altitude(p.v_des2_cas_mps, p.m_des));
   if (t.engine_type != EngineType::piston) {
     std::array<double, 5> v{std::min(p.v_des1_cas_mps, kt_to_mps(220.0)), v_ld + inc[3],
                             v_ld + inc[2], v_ld + inc[1], v_ld + inc[0]};

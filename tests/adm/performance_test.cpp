@@ -195,6 +195,38 @@ TEST(Performance, TurbopropAndPistonFuelLaws) {
       0.3, 1e-12);
 }
 
+// The buffet Mach in closed form (issue 12) against the root found by bisection in long double
+// (no iteration shared with the code under test), over the whole range of depths x = a / a_max.
+TEST(Performance, BuffetMachClosedFormMatchesBisectionOverEveryDepth) {
+  auto t = synthetic_jet();
+  for (const double k : {0.3, 0.9, 2.2}) {
+    for (const double clbo : {0.8, 1.4, 1.9}) {
+      t.k_buffet = k;
+      t.clbo = clbo;
+      const long double s = clbo / (3.0L * k), a_max = 4.0L * k * s * s * s;
+      for (double x = 0.001; x < 1.0; x += 0.0037) {
+        const long double a = x * a_max;
+        // a = m g0 / (S p 0.7/nz): the pressure that gives this a at 60 t
+        const double p = static_cast<double>(60000.0L * kG0 / (t.wing_area_m2 * a * 0.7L / 1.2L));
+        const long double a_used = 60000.0L * kG0 / (t.wing_area_m2 * p * (0.7L / 1.2L));
+        long double lo = 0.0L, hi = 2.0L * s;
+        for (int i = 0; i < 200; ++i) {
+          const long double m = 0.5L * (lo + hi);
+          ((k * m - clbo) * m * m + a_used > 0.0L ? lo : hi) = m;
+        }
+        const double expected = static_cast<double>(0.5L * (lo + hi));
+        const double got = perf::low_speed_buffet_mach(t, 60000.0, p);
+        // Near x = 1 the root is a double root: its condition number grows as 1/sqrt(1 - x).
+        const double tol = x < 0.99 ? 1e-13 : 1e-9;
+        ASSERT_NEAR(got / expected, 1.0, tol) << "k " << k << " clbo " << clbo << " x " << x;
+      }
+      // beyond the deepest point no root: NaN
+      const double p_low = static_cast<double>(60000.0L * kG0 / (t.wing_area_m2 * 1.01L * a_max * 0.7L / 1.2L));
+      EXPECT_TRUE(std::isnan(perf::low_speed_buffet_mach(t, 60000.0, p_low)));
+    }
+  }
+}
+
 TEST(Performance, EnvelopeStallMinMaxSpeedsAndMaxAltitude) {
   const auto t = synthetic_jet();
   // V_stall scales with sqrt(m / m_ref); V_min = 1.3 V_stall (1.2 in take-off) below 15000 ft.
