@@ -271,6 +271,12 @@ void Aircraft::set_lateral(const control::LateralCommand& c) {
 control::LongitudinalInputs Aircraft::measure(const dynamics::Environment& env,
                                               const atmosphere::Conditions& c,
                                               double cl_prev) const {
+  return measure(env, c, cl_prev, atmosphere::tas_to_cas(x_.tas_mps, c));
+}
+
+control::LongitudinalInputs Aircraft::measure(const dynamics::Environment& env,
+                                              const atmosphere::Conditions& c, double cl_prev,
+                                              double cas_mps) const {
   const perf::AircraftType& t = model_->type();
   const double h = x_.position.h_m, V = x_.tas_mps;
   control::LongitudinalInputs in;
@@ -278,7 +284,7 @@ control::LongitudinalInputs Aircraft::measure(const dynamics::Environment& env,
   in.tas_mps = V;
   in.gamma_rad = x_.gamma_rad;
   in.mass_kg = x_.mass_kg;
-  in.cas_mps = atmosphere::tas_to_cas(V, c);
+  in.cas_mps = cas_mps;
   in.mach = atmosphere::tas_to_mach(V, c);
   in.thrust_max_N = perf::max_climb_thrust_N(t, h, V, env.dT_K);
   const perf::Config cfg = control::flap_config(flaps_);
@@ -334,10 +340,10 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
                                      env.dT_K);
   const control::ResolvedSpeed wanted = control::requested_speed(
       t, g, req, phase_, x_.position.h_m, x_.mass_kg, env.dT_K, c);
-  const control::ResolvedSpeed spd =
-      update_devices(wanted, c, atmosphere::tas_to_cas(x_.tas_mps, c));
+  const double cas = atmosphere::tas_to_cas(x_.tas_mps, c);
+  const control::ResolvedSpeed spd = update_devices(wanted, c, cas);
   const perf::Config cfg = control::flap_config(flaps_);
-  control::LongitudinalInputs in = measure(env, c, lon_.cl_prev);
+  control::LongitudinalInputs in = measure(env, c, lon_.cl_prev, cas);
   if (go_around_ && departure_)
     in.thrust_max_N *= g.c_th_to;  // go-around thrust until the flaps are clean [PROPOSED]
   else if (departure_)
@@ -362,7 +368,7 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
   u.gear_down = gear_down_;
   u.spoiler_fraction = lo.spoiler_fraction;
   u.thrust_mode = thrust_mode_of(lo.region, model_->longitudinal_params().region55_full);
-  const dynamics::StepStatus st = model_->integrator().step(env, u, x_);
+  const dynamics::StepStatus st = model_->integrator().step(env, u, x_, c);
 
   report_ = {lo.region,
              spd.unit,

@@ -281,6 +281,10 @@ class Aircraft {
  private:
   control::LongitudinalInputs measure(const dynamics::Environment& env,
                                       const atmosphere::Conditions& c, double cl_prev) const;
+  // The same with the CAS at hand (cas_mps == tas_to_cas(V, c)).
+  control::LongitudinalInputs measure(const dynamics::Environment& env,
+                                      const atmosphere::Conditions& c, double cl_prev,
+                                      double cas_mps) const;
   void reject_below_minimum(double cas_mps) const;
   dynamics::StepStatus ground_step(const dynamics::Environment& env) noexcept;
   dynamics::StepStatus initial_climb_step(const dynamics::Environment& env) noexcept;

@@ -1,5 +1,7 @@
 #include "adm/dynamics/derived_state.h"
 
+#include <cmath>
+
 #include "adm/atmosphere.h"
 #include "adm/dynamics/equations_of_motion.h"
 #include "core/earth.h"
@@ -12,14 +14,21 @@ DerivedMotion motion(const perf::AircraftType& type, const atmosphere::Condition
                      const WindSample& wind, const Controls& u, const AircraftState& x) {
   DerivedMotion m;
   const FlightPath path{x.tas_mps, x.gamma_rad, x.psi_rad};
-  const GroundVelocity v = ground_velocity(path, wind);
+  // One sine and cosine per angle for (2.74) and (2.92): the same bits as the plain forms.
+  const double sin_gamma = std::sin(x.gamma_rad), cos_gamma = std::cos(x.gamma_rad);
+  const double sin_psi = std::sin(x.psi_rad), cos_psi = std::cos(x.psi_rad);
+  const GroundVelocity v = ground_velocity(x.tas_mps, sin_gamma, cos_gamma, sin_psi, cos_psi, wind);
   m.ground_speed_mps = ground_speed_mps(v);
   m.track_rad = ground_track_rad(v);
   m.vertical_speed_mps = v.up_mps;
   m.v_ned_mps = Eigen::Vector3d(v.north_mps, v.east_mps, -v.up_mps);
   // Only psi_dot is used here, and it depends on lift alone: no drag coefficient needed.
   const AeroInputs aero{u.thrust_N, u.cl, 0.0, air.rho_kgpm3, type.wing_area_m2};
-  m.turn_rate_radps = flight_path_rates(path, x.phi_rad, x.mass_kg, aero, wind).psi_dot_radps;
+  const PathTrig trig{sin_gamma, cos_gamma, std::sin(x.phi_rad), std::cos(x.phi_rad)};
+  m.turn_rate_radps =
+      flight_path_rates(path, trig, x.mass_kg, airframe_forces(x.tas_mps, aero),
+                        gradient_factors(sin_psi, cos_psi, wind.dnorth_dh_ps, wind.deast_dh_ps))
+          .psi_dot_radps;
   return m;
 }
 }  // namespace

@@ -8,23 +8,35 @@
 
 namespace tgf::dynamics {
 
-GradientFactors gradient_factors(double psi_rad, double dnorth_dh_ps, double deast_dh_ps) noexcept {
-  const double c = std::cos(psi_rad);
-  const double s = std::sin(psi_rad);
+GradientFactors gradient_factors(double sin_psi, double cos_psi, double dnorth_dh_ps,
+                                 double deast_dh_ps) noexcept {
+  const double c = cos_psi;
+  const double s = sin_psi;
   return {dnorth_dh_ps * c + deast_dh_ps * s, -dnorth_dh_ps * s + deast_dh_ps * c};
+}
+
+GradientFactors gradient_factors(double psi_rad, double dnorth_dh_ps, double deast_dh_ps) noexcept {
+  return gradient_factors(std::sin(psi_rad), std::cos(psi_rad), dnorth_dh_ps, deast_dh_ps);
 }
 
 FlightPathRates flight_path_rates(const FlightPath& x, double phi_rad, double mass_kg,
                                   const PointMassForces& f, const GradientFactors& w) noexcept {
+  return flight_path_rates(
+      x, PathTrig{std::sin(x.gamma_rad), std::cos(x.gamma_rad), std::sin(phi_rad), std::cos(phi_rad)},
+      mass_kg, f, w);
+}
+
+FlightPathRates flight_path_rates(const FlightPath& x, const PathTrig& t, double mass_kg,
+                                  const PointMassForces& f, const GradientFactors& w) noexcept {
   constexpr double g = units::kG0_mps2;
   const double m = std::max(mass_kg, limits::kMinMassDivisor_kg);
   const double v = std::max(x.tas_mps, limits::kMinTasDivisor_mps);
-  const double sg = std::sin(x.gamma_rad);
-  const double cg = std::cos(x.gamma_rad);
+  const double sg = t.sin_gamma;
+  const double cg = t.cos_gamma;
   // 1/cos(gamma) is singular in vertical flight (digest ch2 15.1).
   const double cg_div = std::max(cg, std::cos(limits::kMaxAbsGamma_rad));
-  const double cphi = std::cos(phi_rad);
-  const double sphi = std::sin(phi_rad);
+  const double cphi = t.cos_phi;
+  const double sphi = t.sin_phi;
 
   FlightPathRates r;
   r.tas_dot_mps2 = (f.thrust_N - f.drag_N) / m - g * sg - w.in_track_ps * x.tas_mps * sg * cg;
@@ -45,9 +57,15 @@ FlightPathRates flight_path_rates(const FlightPath& x, double phi_rad, double ma
 }
 
 GroundVelocity ground_velocity(const FlightPath& x, const WindSample& wind) noexcept {
-  const double v_horizontal = x.tas_mps * std::cos(x.gamma_rad);
-  return {wind.north_mps + v_horizontal * std::cos(x.psi_rad),
-          wind.east_mps + v_horizontal * std::sin(x.psi_rad), x.tas_mps * std::sin(x.gamma_rad)};
+  return ground_velocity(x.tas_mps, std::sin(x.gamma_rad), std::cos(x.gamma_rad),
+                         std::sin(x.psi_rad), std::cos(x.psi_rad), wind);
+}
+
+GroundVelocity ground_velocity(double tas_mps, double sin_gamma, double cos_gamma, double sin_psi,
+                               double cos_psi, const WindSample& wind) noexcept {
+  const double v_horizontal = tas_mps * cos_gamma;
+  return {wind.north_mps + v_horizontal * cos_psi, wind.east_mps + v_horizontal * sin_psi,
+          tas_mps * sin_gamma};
 }
 
 double ground_speed_mps(const GroundVelocity& v) noexcept {

@@ -55,6 +55,18 @@ GradientFactors gradient_factors(double psi_rad, double dnorth_dh_ps, double dea
 FlightPathRates flight_path_rates(const FlightPath& x, double phi_rad, double mass_kg,
                                   const PointMassForces& f, const GradientFactors& w) noexcept;
 
+/// The sines and cosines of gamma and phi that (2.90)-(2.92) use, computed once by the caller
+/// (the integrator holds phi over both RK2 stages and shares gamma(k) with (2.74)). The
+/// overload gives the same bits as the plain form (tests/adm/equations_of_motion_test.cpp).
+struct PathTrig {
+  double sin_gamma = 0.0, cos_gamma = 1.0, sin_phi = 0.0, cos_phi = 1.0;
+};
+FlightPathRates flight_path_rates(const FlightPath& x, const PathTrig& t, double mass_kg,
+                                  const PointMassForces& f, const GradientFactors& w) noexcept;
+/// (2.86), (2.87) from the heading's sine and cosine.
+GradientFactors gradient_factors(double sin_psi, double cos_psi, double dnorth_dh_ps,
+                                 double deast_dh_ps) noexcept;
+
 /// Aerodynamic coefficients and air density, held while V varies (e.g. across RK2 stages).
 struct AeroInputs {
   double thrust_N = 0.0;
@@ -79,6 +91,9 @@ struct GroundVelocity {
   double up_mps = 0.0;     ///< h_dot = V sin(gamma) (the NED down component is -h_dot)
 };
 GroundVelocity ground_velocity(const FlightPath& x, const WindSample& wind) noexcept;
+/// (2.74) from the sines and cosines of gamma and psi (the same bits as the plain form).
+GroundVelocity ground_velocity(double tas_mps, double sin_gamma, double cos_gamma, double sin_psi,
+                               double cos_psi, const WindSample& wind) noexcept;
 
 /// Ground speed (2.126) [m/s] and ground track (2.127, atan2, in [0, 2 pi)) [rad]. A zero
 /// ground velocity has track 0.

@@ -32,6 +32,7 @@
 /// Tests: tests/adm/integrator_test.cpp (steady flight, turn radius, wind drift, fuel balance,
 /// random envelope, no allocation).
 
+#include "adm/atmosphere.h"
 #include "adm/dynamics/aircraft_state.h"
 #include "adm/dynamics/controls.h"
 #include "adm/dynamics/environment.h"
@@ -54,6 +55,10 @@ class Integrator {
 
   /// Advances x by dt with controls u held over the step.
   StepStatus step(const Environment& env, const Controls& u, AircraftState& x) const noexcept;
+  /// The same with the step-start conditions at hand (air == atmosphere::conditions(x h, env dT)):
+  /// the same bits, without computing them again.
+  StepStatus step(const Environment& env, const Controls& u, AircraftState& x,
+                  const atmosphere::Conditions& air) const noexcept;
 
   double dt_s() const { return dt_s_; }
   const RollModel& roll() const { return roll_; }

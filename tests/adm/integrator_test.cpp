@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "adm/atmosphere.h"
+#include "adm/dynamics/equations_of_motion.h"
 #include "adm/dynamics/heun.h"
+#include "core/earth.h"
 #include "core/error.h"
 #include "adm/performance/performance.h"
 #include "core/units.h"
@@ -389,6 +391,65 @@ TEST(Integrator, RandomStatesAndControlsStayFinite) {
     }
   }
   EXPECT_EQ(steps, 10000);
+}
+
+// The step shares sin/cos between the RK2 stages and (2.74) (issue 12): it must give the bits
+// of the textbook form, heun_step over flight_path_rates(AeroInputs) and ground_velocity(), in
+// calm air, in constant wind and with shear.
+TEST(Integrator, SharedTrigonometryGivesTheBitsOfTheTextbookStep) {
+  const auto& type = test::twin_jet();
+  const Integrator integ(type, 0.1);
+  std::mt19937_64 rng(20261212);
+  auto uni = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  const WindField sheared({{0.0, deg_to_rad(200.0), 5.0}, {9000.0, deg_to_rad(280.0), 70.0}});
+  const WindField constant = WindField::constant(deg_to_rad(250.0), 20.0);
+  const WindField* winds[] = {nullptr, &constant, &sheared};
+  for (int a = 0; a < 3000; ++a) {
+    AircraftState x;
+    x.tas_mps = uni(60.0, 260.0);
+    x.gamma_rad = deg_to_rad(uni(-8.0, 8.0));
+    x.psi_rad = uni(0.0, 2.0 * std::numbers::pi);
+    x.p_radps = deg_to_rad(uni(-5.0, 5.0));
+    x.phi_rad = deg_to_rad(uni(-30.0, 30.0));
+    x.position = {deg_to_rad(uni(-80.0, 80.0)), deg_to_rad(uni(-179.0, 179.0)),
+                  uni(0.0, 12000.0)};
+    x.mass_kg = uni(type.m_min_kg, type.m_max_kg);
+    const Environment env{winds[a % 3], uni(-20.0, 20.0)};
+    Controls u;
+    u.thrust_N = uni(0.0, 150e3);
+    u.cl = uni(0.0, 1.2);
+    u.phi_des_rad = deg_to_rad(uni(-30.0, 30.0));
+
+    // The textbook form.
+    const atmosphere::Conditions air = atmosphere::conditions(x.position.h_m, env.dT_K);
+    const WindSample w = env.wind_at(x.position.h_m);
+    const AeroInputs aero{u.thrust_N, u.cl,
+                          perf::drag_coefficient(type, u.config, u.cl, u.gear_down, 0.0),
+                          air.rho_kgpm3, type.wing_area_m2};
+    const Eigen::Vector3d x1 = heun_step(
+        Eigen::Vector3d(x.tas_mps, x.gamma_rad, x.psi_rad), 0.1, [&](const Eigen::Vector3d& s) {
+          const FlightPathRates r =
+              flight_path_rates(FlightPath{s[0], s[1], s[2]}, x.phi_rad, x.mass_kg, aero, w);
+          return Eigen::Vector3d(r.tas_dot_mps2, r.gamma_dot_radps, r.psi_dot_radps);
+        });
+    const GroundVelocity v = ground_velocity(FlightPath{x.tas_mps, x.gamma_rad, x.psi_rad}, w);
+    const earth::GeodeticRates g = earth::geodetic_rates(x.position, v.north_mps, v.east_mps);
+
+    AircraftState n = x;
+    ASSERT_EQ(integ.step(env, u, n), StepStatus::ok);
+    ASSERT_EQ(n.tas_mps, x1[0]) << a;
+    ASSERT_EQ(n.gamma_rad, x1[1]) << a;
+    ASSERT_EQ(n.psi_rad, units::wrap_2pi(x1[2])) << a;
+    ASSERT_EQ(n.position.lat_rad, x.position.lat_rad + 0.1 * g.lat_rate_radps) << a;
+    ASSERT_EQ(n.position.lon_rad, units::wrap_pi(x.position.lon_rad + 0.1 * g.lon_rate_radps));
+    ASSERT_EQ(n.position.h_m, x.position.h_m + 0.1 * v.up_mps) << a;
+    // and the overload with the conditions at hand
+    AircraftState n2 = x;
+    ASSERT_EQ(integ.step(env, u, n2, air), StepStatus::ok);
+    ASSERT_EQ(std::memcmp(&n, &n2, sizeof n), 0) << a;
+  }
 }
 
 TEST(Integrator, NonFiniteControlsLeaveTheStateUnchanged) {
