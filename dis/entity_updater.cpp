@@ -52,25 +52,42 @@ void EntityUpdater::set_entity_type(const EntityType& type) {
   pdu_.alt_entity_type = type;
 }
 
-KinematicState EntityUpdater::kinematics(const EntityFrame& f) {
-  // One set of sines, cosines and radii for the three conversions (bit-identical to the
-  // plain earth:: forms; each aircraft comes through here every tick).
-  const earth::PointTrig trig = earth::point_trig(f.position);
-  const Eigen::Matrix3d R_ned_to_ecef = earth::R_ned_to_ecef(trig);
-  KinematicState k;
-  k.p_ecef_m = earth::forward(f.position, trig);
-  k.v_ecef_mps = R_ned_to_ecef * f.v_ned_mps;
+namespace {
+// The ECEF state in two parts: what the DR check compares (position, attitude), and the rates
+// only a sent ESPDU carries, so that an aircraft that sends nothing this tick skips them.
+// One set of sines, cosines and radii for every conversion (bit-identical to the plain earth::
+// forms; each aircraft comes through here every tick).
+struct FramePoint {
+  earth::PointTrig trig;
+  Eigen::Matrix3d R_ned_to_ecef;
+};
+
+FramePoint frame_point(const EntityFrame& f, KinematicState& k) {
+  FramePoint fp{earth::point_trig(f.position), {}};
+  fp.R_ned_to_ecef = earth::R_ned_to_ecef(fp.trig);
+  k.p_ecef_m = earth::forward(f.position, fp.trig);
+  k.R_ecef_to_body =
+      R_parent_to_child(f.attitude.heading_rad, f.attitude.pitch_rad, f.attitude.bank_rad) *
+      fp.R_ned_to_ecef.transpose();
+  return fp;
+}
+
+void frame_rates(const EntityFrame& f, const FramePoint& fp, KinematicState& k) {
+  k.v_ecef_mps = fp.R_ned_to_ecef * f.v_ned_mps;
   // d/dt (R v) = R (a + w_t x v): w_t is the rotation of the NED frame as it is carried over
   // the ellipsoid (seed eq. 2.112), which bends a constant-altitude path in ECEF.
   const earth::GeodeticRates r =
-      earth::geodetic_rates(f.position, trig, f.v_ned_mps.x(), f.v_ned_mps.y());
-  const Eigen::Vector3d w_transport(r.lon_rate_radps * trig.cos_lat, -r.lat_rate_radps,
-                                    -r.lon_rate_radps * trig.sin_lat);
-  k.a_ecef_mps2 = R_ned_to_ecef * (f.a_ned_mps2 + w_transport.cross(f.v_ned_mps));
-  k.R_ecef_to_body =
-      R_parent_to_child(f.attitude.heading_rad, f.attitude.pitch_rad, f.attitude.bank_rad) *
-      R_ned_to_ecef.transpose();
+      earth::geodetic_rates(f.position, fp.trig, f.v_ned_mps.x(), f.v_ned_mps.y());
+  const Eigen::Vector3d w_transport(r.lon_rate_radps * fp.trig.cos_lat, -r.lat_rate_radps,
+                                    -r.lon_rate_radps * fp.trig.sin_lat);
+  k.a_ecef_mps2 = fp.R_ned_to_ecef * (f.a_ned_mps2 + w_transport.cross(f.v_ned_mps));
   k.w_body_radps = f.w_body_radps;
+}
+}  // namespace
+
+KinematicState EntityUpdater::kinematics(const EntityFrame& f) {
+  KinematicState k;
+  frame_rates(f, frame_point(f, k), k);
   return k;
 }
 
@@ -147,9 +164,11 @@ void EntityUpdater::update(const EntityFrame& f, double t_s, double seconds_past
   out.iff_size = 0;
   out.reason = UpdateReason::none;
   const std::uint32_t appearance = f.appearance.encode();
-  const KinematicState k = kinematics(f);
+  KinematicState k;  // the check reads position and attitude; the rates follow if it sends
+  const FramePoint fp = frame_point(f, k);
   UpdateReason reason = model_.check(k, appearance, t_s, settings_.thresholds);
   if (reason == UpdateReason::none && identity_changed_) reason = UpdateReason::appearance;
+  if (reason != UpdateReason::none) frame_rates(f, fp, k);
 
   bool changed = false, iff_heartbeat = false;
   if (f.has_transponder) {
