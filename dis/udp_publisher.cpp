@@ -1,7 +1,13 @@
 #include "dis/udp_publisher.h"
 
+#include <sys/socket.h>
+#include <sys/uio.h>
+
+#include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <vector>
 
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/ip/multicast.hpp>
@@ -12,6 +18,15 @@ namespace tgf::dis {
 
 namespace asio = boost::asio;
 using asio::ip::udp;
+
+struct UdpPublisher::Batch {
+  std::vector<std::byte> bytes = std::vector<std::byte>(kBatchBytes);
+  std::size_t used = 0;  // bytes queued
+  std::array<mmsghdr, kBatchDatagrams> msgs{};
+  std::array<iovec, kBatchDatagrams> iov{};
+  std::size_t count = 0;     // datagrams queued
+  bool open_bundle = false;  // the last datagram may take more PDUs
+};
 
 namespace {
 asio::ip::address parse_address(const std::string& text, const char* field) {
@@ -26,7 +41,7 @@ asio::ip::address parse_address(const std::string& text, const char* field) {
 }  // namespace
 
 UdpPublisher::UdpPublisher(const UdpPublisherConfig& c, ErrorCallback on_error)
-    : socket_(io_), on_error_(std::move(on_error)) {
+    : socket_(io_), on_error_(std::move(on_error)), batch_(std::make_unique<Batch>()) {
   const asio::ip::address dest = parse_address(c.address, "address");
   if (c.port == 0) throw PublisherError("DIS publisher: port 0 is not a destination port");
   if (c.bundle_max_bytes != 0 &&
@@ -40,6 +55,13 @@ UdpPublisher::UdpPublisher(const UdpPublisherConfig& c, ErrorCallback on_error)
   }
   destination_ = udp::endpoint(dest, c.port);
   bundle_max_ = c.bundle_max_bytes;
+  for (std::size_t k = 0; k < kBatchDatagrams; ++k) {
+    msghdr& h = batch_->msgs[k].msg_hdr;
+    h.msg_name = destination_.data();
+    h.msg_namelen = static_cast<socklen_t>(destination_.size());
+    h.msg_iov = &batch_->iov[k];
+    h.msg_iovlen = 1;
+  }
 
   boost::system::error_code ec;
   socket_.open(dest.is_v6() ? udp::v6() : udp::v4(), ec);
@@ -81,18 +103,41 @@ udp::endpoint UdpPublisher::local_endpoint() const {
   return socket_.local_endpoint(ec);
 }
 
-void UdpPublisher::send(std::span<const std::byte> datagram) {
-  boost::system::error_code ec;
-  const std::size_t n =
-      socket_.send_to(asio::buffer(datagram.data(), datagram.size()), destination_, 0, ec);
-  if (ec || n != datagram.size()) {
-    ++counters_.send_errors;
-    if (on_error_) on_error_(ec ? ec : asio::error::message_size);
-    return;
+UdpPublisher::~UdpPublisher() = default;
+
+void UdpPublisher::send_batch() {
+  Batch& b = *batch_;
+  const int fd = socket_.native_handle();
+  const auto now = recorder_ ? std::chrono::system_clock::now() : std::chrono::system_clock::time_point{};
+  std::size_t k = 0;
+  while (k < b.count) {
+    ++counters_.send_calls;
+    const int sent = ::sendmmsg(fd, b.msgs.data() + k, static_cast<unsigned>(b.count - k), 0);
+    if (sent < 0) {
+      if (errno == EINTR) continue;
+      // The error is that of datagram k: it is dropped, the ones after it are tried again.
+      ++counters_.send_errors;
+      if (on_error_) on_error_(boost::system::error_code(errno, boost::system::system_category()));
+      ++k;
+      continue;
+    }
+    for (const std::size_t end = k + static_cast<std::size_t>(sent); k < end; ++k) {
+      const iovec& v = b.iov[k];
+      if (b.msgs[k].msg_len != v.iov_len) {
+        ++counters_.send_errors;
+        if (on_error_) on_error_(asio::error::message_size);
+        continue;
+      }
+      ++counters_.datagrams;
+      counters_.bytes += v.iov_len;
+      if (recorder_)
+        recorder_->write({static_cast<const std::byte*>(v.iov_base), v.iov_len}, record_src_,
+                         record_dst_, now);
+    }
   }
-  ++counters_.datagrams;
-  counters_.bytes += n;
-  if (recorder_) recorder_->write(datagram, record_src_, record_dst_, std::chrono::system_clock::now());
+  b.count = 0;
+  b.used = 0;
+  b.open_bundle = false;
 }
 
 void UdpPublisher::record_to(PcapWriter* recorder) {
@@ -113,20 +158,25 @@ void UdpPublisher::publish(std::span<const std::byte> pdu) {
     return;
   }
   ++counters_.pdus;
-  if (bundle_max_ == 0 || pdu.size() > bundle_max_) {
-    flush();
-    send(pdu);
+  Batch& b = *batch_;
+  const bool bundled = bundle_max_ != 0 && pdu.size() <= bundle_max_;
+  if (bundled && b.open_bundle && b.iov[b.count - 1].iov_len + pdu.size() <= bundle_max_ &&
+      b.used + pdu.size() <= b.bytes.size()) {
+    std::memcpy(b.bytes.data() + b.used, pdu.data(), pdu.size());
+    b.used += pdu.size();
+    b.iov[b.count - 1].iov_len += pdu.size();
     return;
   }
-  if (bundle_size_ + pdu.size() > bundle_max_) flush();
-  std::memcpy(bundle_.data() + bundle_size_, pdu.data(), pdu.size());
-  bundle_size_ += pdu.size();
+  if (b.count == kBatchDatagrams || b.used + pdu.size() > b.bytes.size()) send_batch();
+  std::memcpy(b.bytes.data() + b.used, pdu.data(), pdu.size());
+  b.iov[b.count] = {b.bytes.data() + b.used, pdu.size()};
+  b.used += pdu.size();
+  ++b.count;
+  b.open_bundle = bundled;
 }
 
 void UdpPublisher::flush() {
-  if (bundle_size_ == 0) return;
-  send(std::span<const std::byte>(bundle_.data(), bundle_size_));
-  bundle_size_ = 0;
+  if (batch_->count != 0) send_batch();
 }
 
 }  // namespace tgf::dis

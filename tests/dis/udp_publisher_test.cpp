@@ -86,6 +86,50 @@ TEST(UdpPublisher, BundlesUpToTheConfiguredSize) {
   EXPECT_EQ(next, 21);
 }
 
+// Batched sends: 2,500 PDUs queued then flushed go out in order, every one, in 3 sendmmsg calls
+// (1,024 datagrams each at most), not 2,500 (the receiver's buffer holds them all).
+TEST(UdpPublisher, SendsQueuedDatagramsInBatchesOfAtMostTheKernelVector) {
+  test::LoopbackReceiver rx;
+  rx.socket.set_option(boost::asio::socket_base::receive_buffer_size(4 << 20));
+  UdpPublisherConfig c;
+  c.port = rx.port();
+  UdpPublisher pub(c);
+  constexpr std::uint16_t kN = 2500;
+  for (std::uint16_t k = 1; k <= kN; ++k) pub.publish(espdu(k));
+  // 2 full batches went out when the third began; the rest waits for flush().
+  EXPECT_EQ(pub.counters().datagrams, 2u * UdpPublisher::kBatchDatagrams);
+  pub.flush();
+  EXPECT_EQ(pub.counters().send_calls, 3u);
+  EXPECT_EQ(pub.counters().datagrams, kN);
+  const auto grams = drain(rx, kN);
+  ASSERT_EQ(grams.size(), kN);
+  for (std::uint16_t k = 1; k <= kN; ++k) ASSERT_EQ(grams[k - 1], espdu(k)) << k;
+  pub.flush();  // nothing queued: no call
+  EXPECT_EQ(pub.counters().send_calls, 3u);
+}
+
+// Bundling with a PDU larger than the bundle: it goes alone, in order between the bundles.
+TEST(UdpPublisher, APduLargerThanTheBundleGoesAloneInOrder) {
+  test::LoopbackReceiver rx;
+  UdpPublisherConfig c;
+  c.port = rx.port();
+  c.bundle_max_bytes = 300;  // two ESPDUs of 144 bytes
+  UdpPublisher pub(c);
+  std::vector<std::byte> big = espdu(100);
+  big.resize(400);  // a 400-byte datagram of its own (the Length field says 144: not decoded)
+  for (std::uint16_t k = 1; k <= 3; ++k) pub.publish(espdu(k));
+  pub.publish(big);
+  pub.publish(espdu(4));
+  pub.flush();
+  const auto grams = drain(rx, 4);
+  ASSERT_EQ(grams.size(), 4u);
+  EXPECT_EQ(grams[0].size(), 288u);
+  EXPECT_EQ(grams[1], espdu(3));
+  EXPECT_EQ(grams[2], big);
+  EXPECT_EQ(grams[3], espdu(4));
+  EXPECT_EQ(pub.counters().send_calls, 1u);
+}
+
 TEST(UdpPublisher, SendErrorsAreCountedAndReportedNeverThrown) {
   // 127.255.255.255 is loopback's broadcast address: without SO_BROADCAST the kernel refuses
   // with EACCES and nothing leaves the host — a real failing socket.
@@ -99,6 +143,7 @@ TEST(UdpPublisher, SendErrorsAreCountedAndReportedNeverThrown) {
     last = ec;
   });
   for (int k = 0; k < 10; ++k) EXPECT_NO_THROW(pub.publish(espdu(1)));
+  EXPECT_NO_THROW(pub.flush());
   EXPECT_EQ(pub.counters().send_errors, 10u);
   EXPECT_EQ(pub.counters().datagrams, 0u);
   EXPECT_EQ(reported, 10);
