@@ -186,6 +186,12 @@ const std::array kSettings = std::to_array<Setting>({
      .type = T::integer, .lo = 1, .hi = 65534, .help = "DIS application ID",
      .set = [](ServerConfig& c, const V& v) { c.sim.dis.application = as<std::uint16_t>(v); },
      .get = [](const ServerConfig& c) { return int_text(c.sim.dis.application); }},
+    {.name = "dis-applications", .yaml = "dis.applications", .flag = "--dis-applications",
+     .value_name = "N", .type = T::integer, .lo = 1, .hi = 65534,
+     .help = "DIS application IDs the entities are spread over, from dis.application on "
+             "(65,533 entities each)",
+     .set = [](ServerConfig& c, const V& v) { c.sim.dis_applications = as<std::uint32_t>(v); },
+     .get = [](const ServerConfig& c) { return int_text(c.sim.dis_applications); }},
     {.name = "dis-dest", .yaml = "dis.destination", .flag = "--dis-dest",
      .value_name = "HOST:PORT", .type = T::endpoint,
      .help = "DIS destination: unicast, broadcast (with dis.broadcast) or multicast group",

@@ -64,6 +64,9 @@ struct SimulationConfig {
   std::uint64_t seed = 1;            ///< base seed of every per-aircraft random process
   bool dis_enabled = true;
   dis::DisSettings dis;               ///< version, exercise, site, application, DR rules
+  /// Entities are published under applications dis.application .. + dis_applications - 1
+  /// (65,533 entities each; server/entity_ids.h).
+  std::uint32_t dis_applications = 1;
   dis::UdpPublisherConfig udp;        ///< destination, bundling
   std::uint16_t dis_listen_port = 0;  ///< exercise-control input port, 0 = off
   std::string dis_listen_address = "127.0.0.1";

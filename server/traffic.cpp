@@ -5,8 +5,12 @@
 namespace tgf::server {
 
 Traffic::Traffic(std::shared_ptr<const perf::TypeCatalog> types, const perf::GlobalParams& global,
-                 double dt_s)
-    : types_(std::move(types)), global_(global), dt_s_(dt_s) {
+                 double dt_s, EntityIds ids)
+    : types_(std::move(types)),
+      global_(global),
+      dt_s_(dt_s),
+      ids_(ids),
+      entity_in_use_(ids.capacity() + 1, false) {
   if (!types_) throw Error("traffic: no aircraft type catalogue");
 }
 
@@ -26,20 +30,26 @@ const Flight* Traffic::find(const std::string& callsign) const {
   return it == index_.end() ? nullptr : flights_[it->second].get();
 }
 
-std::uint16_t Traffic::next_entity_number() {
-  for (std::size_t tries = 0; tries < kMaxFlights; ++tries) {
-    last_entity_number_ = static_cast<std::uint16_t>(last_entity_number_ % kMaxFlights + 1);
-    if (!entity_in_use_[last_entity_number_]) return last_entity_number_;
+EntityIds::Id Traffic::next_entity_id() {
+  const auto capacity = static_cast<std::uint32_t>(ids_.capacity());
+  for (std::uint32_t tries = 0; tries < capacity; ++tries) {
+    last_entity_index_ = last_entity_index_ % capacity + 1;
+    if (!entity_in_use_[last_entity_index_]) return ids_.id_of(last_entity_index_);
   }
-  return 0;
+  return {};
+}
+
+std::uint32_t Traffic::entity_index(const Flight& f) const {
+  return ids_.index_of(f.dis.entity_id().application, f.entity_number);
 }
 
 Flight& Traffic::add(std::unique_ptr<Flight> flight) {
   if (!flight) throw Error("traffic: no flight to add");
   if (find(flight->callsign)) throw Error("traffic: " + flight->callsign + " is already flying");
-  const std::uint16_t n = flight->entity_number;
-  if (n == 0 || n > kMaxFlights || entity_in_use_[n])
-    throw Error("traffic: entity number " + std::to_string(n) + " is not free");
+  const std::uint32_t n = entity_index(*flight);
+  if (n == 0 || entity_in_use_[n])
+    throw Error("traffic: entity " + std::to_string(flight->dis.entity_id().application) + ":" +
+                std::to_string(flight->entity_number) + " is not free");
   index_[flight->callsign] = flights_.size();
   entity_in_use_[n] = true;
   flights_.push_back(std::move(flight));
@@ -50,7 +60,7 @@ bool Traffic::remove(const std::string& callsign) {
   auto it = index_.find(callsign);
   if (it == index_.end()) return false;
   const std::size_t i = it->second;
-  entity_in_use_[flights_[i]->entity_number] = false;
+  entity_in_use_[entity_index(*flights_[i])] = false;
   index_.erase(it);
   if (i + 1 != flights_.size()) {
     flights_[i] = std::move(flights_.back());

@@ -1,6 +1,7 @@
 #pragma once
 /// Traffic: the flights of the running simulation, their callsign index, their DIS entity
-/// numbers and the aircraft models they share (one per type).
+/// IDs (over several application IDs, server/entity_ids.h) and the aircraft models they share
+/// (one per type).
 ///
 /// Changes only between ticks, on the simulation thread (commands); during a tick the workers
 /// step the flights in place. Removing a flight moves the last one into its slot (O(1)); the
@@ -16,17 +17,16 @@
 
 #include "adm/aircraft.h"
 #include "adm/performance/type_catalog.h"
+#include "server/entity_ids.h"
 #include "server/flight.h"
 
 namespace tgf::server {
 
 class Traffic {
  public:
-  /// DIS entity numbers 1..65533 (0, 65534 and 65535 are reserved): at most this many flights.
-  static constexpr std::size_t kMaxFlights = 65533;
-
+  /// At most ids.capacity() flights (65,533 per DIS application).
   Traffic(std::shared_ptr<const perf::TypeCatalog> types, const perf::GlobalParams& global,
-          double dt_s);
+          double dt_s, EntityIds ids = {});
 
   const perf::TypeCatalog& types() const { return *types_; }
   const perf::GlobalParams& global() const { return global_; }
@@ -35,11 +35,14 @@ class Traffic {
 
   Flight* find(const std::string& callsign);
   const Flight* find(const std::string& callsign) const;
-  bool full() const { return flights_.size() >= kMaxFlights; }
-  /// The next free entity number after the last one handed out (wrapping), 0 when none is free.
-  /// Nothing is reserved until add().
-  std::uint16_t next_entity_number();
-  /// Adds a flight whose callsign is not flying and whose entity number is free.
+  bool full() const { return flights_.size() >= ids_.capacity(); }
+  const EntityIds& entity_ids() const { return ids_; }
+  /// The next free entity ID after the last one handed out (by entity index, wrapping), number
+  /// 0 when none is free. Nothing is reserved until add().
+  EntityIds::Id next_entity_id();
+  /// The entity index (1..capacity) of a flight's DIS ID, 0 when it is not one of ours.
+  std::uint32_t entity_index(const Flight& f) const;
+  /// Adds a flight whose callsign is not flying and whose entity ID is ours and free.
   Flight& add(std::unique_ptr<Flight> flight);
   /// Removes a flight (the last one takes its place); false when there is no such callsign.
   bool remove(const std::string& callsign);
@@ -55,10 +58,11 @@ class Traffic {
   std::map<const perf::AircraftType*, std::unique_ptr<AircraftModel>> models_;
   std::vector<std::unique_ptr<Flight>> flights_;
   std::unordered_map<std::string, std::size_t> index_;  // callsign -> flights_ index
-  std::uint16_t last_entity_number_ = 0;
-  // Entity numbers of the live flights, so CRE finds a free one in O(1) instead of scanning
+  EntityIds ids_;
+  std::uint32_t last_entity_index_ = 0;
+  // Entity indices of the live flights, so CRE finds a free one in O(1) instead of scanning
   // every flight (creating 65533 aircraft took 9 s).
-  std::vector<bool> entity_in_use_ = std::vector<bool>(65536, false);
+  std::vector<bool> entity_in_use_;
 };
 
 }  // namespace tgf::server

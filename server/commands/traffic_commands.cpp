@@ -25,11 +25,28 @@ std::uint16_t add_flight(std::unique_ptr<Flight> flight, SimulationContext& ctx)
   rule.enabled = ctx.airspace.speed_limit_250kt;
   flight->aircraft.set_speed_limit_rule(rule);
   flight->transponder.set_flight_id(flight->callsign);
-  // A Mode S address per flight: deterministic from the seed and the entity number (tgf has
-  // no registry of real 24-bit addresses; [PROPOSED] one visible rule).
+  // A Mode S address per flight: deterministic from the seed and the entity index (the entity
+  // number with one DIS application; tgf has no registry of real 24-bit addresses; [PROPOSED]
+  // one visible rule).
   flight->transponder.mode_s_address = static_cast<std::uint32_t>(
-      (ctx.seed * 2654435761u + flight->entity_number * 40503u) & 0xFFFFFFu);
+      (ctx.seed * 2654435761u + ctx.traffic.entity_index(*flight) * 40503u) & 0xFFFFFFu);
   return ctx.traffic.add(std::move(flight)).entity_number;
+}
+
+/// The DIS settings of a new flight: the simulation's, with the application of its entity ID.
+dis::DisSettings dis_settings_for(const EntityIds::Id& id, const SimulationContext& ctx) {
+  dis::DisSettings s = ctx.dis_settings;
+  s.application = id.application;
+  return s;
+}
+
+/// The refusal when every entity ID is taken.
+Reply traffic_full(const Traffic& traffic) {
+  const EntityIds& ids = traffic.entity_ids();
+  return Reply::error(ErrorCode::rejected,
+                      "every DIS entity ID is taken (" + std::to_string(ids.capacity()) +
+                          " entities: applications " + std::to_string(ids.first_application()) +
+                          "-" + std::to_string(ids.last_application()) + ")");
 }
 
 guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx) {
@@ -70,8 +87,7 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
                                                  " ceiling of " + fmt_alt(ceiling));
   if (auto why = speed_outside_envelope(*type, traffic.global(), c.speed, c.alt_m, mass, env.dT_K))
     return Reply::error(ErrorCode::rejected, *why);
-  if (traffic.full())
-    return Reply::error(ErrorCode::rejected, "the DIS site/application is full (65533 entities)");
+  if (traffic.full()) return traffic_full(traffic);
 
   dynamics::AircraftState x;
   const auto cond = atmosphere::conditions(c.alt_m, env.dT_K);
@@ -83,9 +99,10 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   std::uint16_t entity = 0;
   try {
     const AircraftModel& model = traffic.model_for(*type);
-    auto flight = std::make_unique<Flight>(c.callsign, model, x, env, ctx.dis_settings,
-                                           traffic.next_entity_number(),
-                                           ctx.dis.entity_type(*type), nav_for(c.callsign, ctx));
+    const EntityIds::Id id = traffic.next_entity_id();
+    auto flight = std::make_unique<Flight>(c.callsign, model, x, env, dis_settings_for(id, ctx),
+                                           id.number, ctx.dis.entity_type(*type),
+                                           nav_for(c.callsign, ctx));
     // CRE's speed is where the aircraft starts; it then flies its schedule unless the scenario
     // keeps BlueSky's meaning (the speed held as if SPD gave it). scenario.h CreSpeed.
     if (ctx.airspace.cre_speed == CreSpeed::initial)
@@ -121,17 +138,16 @@ Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
     return Reply::error(ErrorCode::unknown_waypoint,
                         airport + " has no runway " + rwy + " (runways:" + known + ")");
   }
-  if (traffic.full())
-    return Reply::error(ErrorCode::rejected, "the DIS site/application is full (65533 entities)");
+  if (traffic.full()) return traffic_full(traffic);
   const RunwayPosition at{r->threshold.lat_rad, r->threshold.lon_rad, r->elev_m,
                           r->true_course_rad};
   const double mass = type->m_ref_kg;
   std::uint16_t entity = 0;
   try {
     const AircraftModel& model = traffic.model_for(*type);
+    const EntityIds::Id id = traffic.next_entity_id();
     entity = add_flight(std::make_unique<Flight>(c.callsign, model, at, a->id + "/" + r->id, mass,
-                                                 env, ctx.dis_settings,
-                                                 traffic.next_entity_number(),
+                                                 env, dis_settings_for(id, ctx), id.number,
                                                  ctx.dis.entity_type(*type),
                                                  nav_for(c.callsign, ctx)),
                         ctx);

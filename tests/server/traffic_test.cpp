@@ -1,5 +1,6 @@
 // Traffic alone: flights in and out, the callsign index after the swap-remove, entity numbers
-// (1..65533, never one in use, reused only after the others were handed out), shared models.
+// (1..65533, never one in use, reused only after the others were handed out; spread over several
+// application IDs), shared models.
 #include "server/traffic.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,8 @@ namespace {
 class TrafficTest : public ::testing::Test {
  protected:
   Flight& add(const std::string& callsign) {
-    return traffic.add(test::cruising_a320(traffic, callsign, traffic.next_entity_number(), env));
+    return traffic.add(
+        test::cruising_a320(traffic, callsign, traffic.next_entity_id().number, env));
   }
   dynamics::Environment env;
   Traffic traffic{test::shipped_fleet(), perf::GlobalParams{}, 0.1};
@@ -45,11 +47,12 @@ TEST_F(TrafficTest, EntityNumbersAreUniqueAndFreedNumbersComeBackAfterTheWrap) {
   EXPECT_EQ(add("CCC3").entity_number, 3);
   ASSERT_TRUE(traffic.remove("BBB2"));
   // Numbers go on after the last one handed out (a receiver may still show the deleted one)...
-  EXPECT_EQ(traffic.next_entity_number(), 4);
-  for (int n = 5; n <= 65533; ++n) ASSERT_EQ(traffic.next_entity_number(), n);
+  EXPECT_EQ(traffic.next_entity_id().number, 4);
+  for (int n = 5; n <= 65533; ++n) ASSERT_EQ(traffic.next_entity_id().number, n);
   // ...then wrap to 1, skip the live ones (1 and 3) and reuse the freed 2.
-  EXPECT_EQ(traffic.next_entity_number(), 2);
-  EXPECT_EQ(traffic.next_entity_number(), 4);
+  EXPECT_EQ(traffic.next_entity_id().number, 2);
+  EXPECT_EQ(traffic.next_entity_id().number, 4);
+  EXPECT_EQ(traffic.next_entity_id().application, 1);
 }
 
 TEST_F(TrafficTest, RefusesADuplicateCallsignOrANumberInUseAndChangesNothing) {
@@ -59,6 +62,46 @@ TEST_F(TrafficTest, RefusesADuplicateCallsignOrANumberInUseAndChangesNothing) {
   EXPECT_THROW(traffic.add(test::cruising_a320(traffic, "ZZZ9", 0, env)), Error);
   EXPECT_EQ(traffic.size(), 1u);
   EXPECT_EQ(traffic.find("ZZZ9"), nullptr);
+}
+
+// Several applications (issue 12 target 4): IDs fill 7, then 8, then 9, every ID is unique, and
+// the traffic holds 3 x 65,533 flights; an ID outside the range is refused.
+TEST(TrafficApplications, SpreadsIdsOverTheRangeAndRefusesForeignOnes) {
+  dynamics::Environment env;
+  Traffic traffic{test::shipped_fleet(), perf::GlobalParams{}, 0.1, EntityIds(7, 3)};
+  EXPECT_EQ(traffic.entity_ids().capacity(), 3u * 65533u);
+  auto add = [&](const std::string& callsign) -> Flight& {
+    const EntityIds::Id id = traffic.next_entity_id();
+    dis::DisSettings s;
+    s.application = id.application;
+    return traffic.add(test::cruising_a320(traffic, callsign, id.number, env, s));
+  };
+  for (int i = 0; i < 3; ++i) add("F" + std::to_string(i));  // 7:1, 7:2, 7:3
+  // Skip ahead to the end of application 7 (handed out, not added), then add across into 8.
+  for (std::uint32_t k = 4; k <= 65533; ++k) ASSERT_EQ(traffic.next_entity_id().number, k);
+  const Flight& g = add("G1");
+  EXPECT_EQ(g.dis.entity_id().application, 8);
+  EXPECT_EQ(g.dis.entity_id().entity, 1);
+  EXPECT_EQ(traffic.entity_index(g), 65534u);
+  dis::DisSettings foreign;
+  foreign.application = 10;
+  EXPECT_THROW(traffic.add(test::cruising_a320(traffic, "X1", 3, env, foreign)), Error);
+  foreign.application = 8;  // 8:1 is taken
+  EXPECT_THROW(traffic.add(test::cruising_a320(traffic, "X1", 1, env, foreign)), Error);
+  foreign.application = 7;  // 7:2 is taken, 7:9 is free
+  EXPECT_THROW(traffic.add(test::cruising_a320(traffic, "X1", 2, env, foreign)), Error);
+  EXPECT_NO_THROW(traffic.add(test::cruising_a320(traffic, "X1", 9, env, foreign)));
+  EXPECT_EQ(traffic.size(), 5u);
+  // Removing frees the ID of the right application: 8:1 comes back after the wrap, once
+  // every other free ID was handed out.
+  ASSERT_TRUE(traffic.remove("G1"));
+  std::size_t handed = 0;
+  EntityIds::Id id;
+  do {
+    id = traffic.next_entity_id();
+    ++handed;
+  } while (!(id.application == 8 && id.number == 1) && handed <= traffic.entity_ids().capacity());
+  EXPECT_EQ(handed, traffic.entity_ids().capacity() - 4);
 }
 
 TEST_F(TrafficTest, FlightsOfOneTypeShareOneModel) {
