@@ -91,6 +91,22 @@ TEST(BenchTool, SameSeedGivesTheSameStateAtOneAndTwoThreads) {
   EXPECT_NE(one.value("state_digest"), other.value("state_digest"));
 }
 
+// Past one DIS application's 65,533 entities (issue 12 target 4): the fleet is spread over two
+// application IDs, the sink hears Entity State PDUs from both, every datagram sent arrives (no
+// drop at the sink's large buffer) and none failed to send.
+TEST(BenchTool, MoreThanOneApplicationOfAircraftGoesOutUnderTwoApplicationIds) {
+  const BenchRun r = bench("--aircraft 65600 --duration 0.2 --threads 1");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(r.value("dis_applications"), "2");
+  EXPECT_EQ(r.value("sink_applications"), "2");
+  EXPECT_EQ(r.value("send_errors"), "0");
+  EXPECT_EQ(r.value("sink_drops"), "0");
+  EXPECT_EQ(r.value("sink_datagrams"), r.value("datagrams"));
+  // The first tick: the first ESPDU and IFF PDU of every aircraft, in batches of 1,024 at most.
+  EXPECT_GE(std::stoull(r.value("datagrams")), 2u * 65600u);
+  EXPECT_LE(std::stoull(r.value("send_calls")), std::stoull(r.value("datagrams")) / 1024 + 4);
+}
+
 TEST(BenchTool, WithoutDisNothingIsSent) {
   const BenchRun r = bench("--aircraft 50 --duration 2 --no-dis");
   ASSERT_EQ(r.status, 0);
@@ -99,7 +115,7 @@ TEST(BenchTool, WithoutDisNothingIsSent) {
 
 TEST(BenchTool, BadArgumentsExitWithAnErrorAndNoResult) {
   for (const char* args :
-       {"--aircraft 0 --duration 1", "--aircraft 10", "--aircraft 70000 --duration 1",
+       {"--aircraft 0 --duration 1", "--aircraft 10", "--aircraft 1000001 --duration 1",
         "--aircraft 10 --duration 1 --dis-dest nonsense",
         "--aircraft 10 --duration 1 --dis-bundle 5"}) {
     const BenchRun r = bench(args);

@@ -4,6 +4,7 @@
 #include <netinet/in.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
+#include <linux/sock_diag.h>
 #include <sys/time.h>
 #include <unistd.h>
 
@@ -18,7 +19,8 @@ namespace tgf::bench {
 namespace {
 constexpr unsigned kBatch = 64;
 constexpr std::size_t kMaxDatagram = 8192;
-constexpr int kReceiveBuffer = 8 << 20;  // ask for 8 MiB (the kernel caps at rmem_max)
+// 32 MiB: 250,000 aircraft send about 1.3 MB a tick; the kernel caps SO_RCVBUF at rmem_max.
+constexpr int kReceiveBuffer = 32 << 20;
 
 double thread_cpu_s() {
   rusage u{};
@@ -32,7 +34,10 @@ DisSink::DisSink() {
   fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd_ < 0) throw Error(std::string("DIS sink: socket: ") + std::strerror(errno));
   int rcv = kReceiveBuffer;
-  ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcv, sizeof rcv);
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &rcv, sizeof rcv) != 0)
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcv, sizeof rcv);
+  socklen_t rl = sizeof rcvbuf_;
+  ::getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcvbuf_, &rl);
   timeval tv{.tv_sec = 0, .tv_usec = 50'000};  // wake up to notice stop()
   ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   sockaddr_in a{};
@@ -61,6 +66,15 @@ void DisSink::stop() {
   thread_.join();
 }
 
+std::int64_t DisSink::drops() const {
+  std::array<std::uint32_t, SK_MEMINFO_VARS> info{};
+  socklen_t len = sizeof info;
+  if (::getsockopt(fd_, SOL_SOCKET, SO_MEMINFO, info.data(), &len) != 0 ||
+      len < sizeof(std::uint32_t) * (SK_MEMINFO_DROPS + 1))
+    return -1;
+  return info[SK_MEMINFO_DROPS];
+}
+
 void DisSink::drain() {
   static thread_local std::array<std::array<char, kMaxDatagram>, kBatch> data;
   std::array<iovec, kBatch> iov{};
@@ -74,7 +88,12 @@ void DisSink::drain() {
     const int n = ::recvmmsg(fd_, msgs.data(), kBatch, MSG_WAITFORONE, nullptr);
     if (n > 0) {
       std::uint64_t b = 0;
-      for (int k = 0; k < n; ++k) b += msgs[k].msg_len;
+      for (int k = 0; k < n; ++k) {
+        b += msgs[k].msg_len;
+        // The first PDU's entity ID: header (12 bytes), site u16, application u16 (dis.md 2).
+        const auto* d = reinterpret_cast<const unsigned char*>(data[k].data());
+        if (msgs[k].msg_len >= 16 && d[2] == 1) applications_.set((std::size_t{d[14]} << 8) | d[15]);
+      }
       datagrams_.fetch_add(static_cast<std::uint64_t>(n), std::memory_order_relaxed);
       bytes_.fetch_add(b, std::memory_order_relaxed);
       continue;

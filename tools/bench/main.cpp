@@ -38,6 +38,7 @@
 
 #include "core/error.h"
 #include "adm/performance/fleet_loader.h"
+#include "server/entity_ids.h"
 #include "server/server_config.h"
 #include "server/simulation.h"
 #include "server/state_digest.h"
@@ -57,6 +58,8 @@ using tgf::server::Simulation;
 constexpr double kRecommandPeriod_s = 1.0;
 constexpr double kRecommandCycle_s = 30.0;
 constexpr int kExitError = 2;
+// The most aircraft a run takes: 1,000,000 needs 16 DIS applications (server/entity_ids.h).
+constexpr std::size_t kMaxAircraft = 1'000'000;
 // Classification of the final state for the mix report line.
 constexpr double kLevelGamma_rad = 0.005;  // ~0.3 deg of flight path
 constexpr double kTurnBank_rad = 0.035;    // ~2 deg of bank
@@ -105,7 +108,11 @@ int main(int argc, char** argv) {
   bool real_time = false, no_dis = false;
   std::string dis_dest, fleet_dir = TGF_FLEET_DIR;
   std::size_t bundle = 0;
-  app.add_option("--aircraft", n, "Number of aircraft")->required()->check(CLI::Range(1, 65533));
+  app.add_option("--aircraft", n,
+                 "Number of aircraft (over 65,533 they are spread over several DIS application "
+                 "IDs, 65,533 each)")
+      ->required()
+      ->check(CLI::Range(std::size_t{1}, kMaxAircraft));
   app.add_option("--duration", duration_s, "Simulated seconds to run")
       ->required()
       ->check(CLI::PositiveNumber);
@@ -150,6 +157,10 @@ int main(int argc, char** argv) {
     cfg.stats_interval_s = 0.0;  // no periodic log line: the bench reports at the end
     cfg.command_queue_capacity = std::max<std::size_t>(4096, 2 * slice(n));
     cfg.dis_enabled = !no_dis;
+    // As few DIS applications as the fleet needs, from application 1 (with --no-dis too: every
+    // flight has an entity ID).
+    cfg.dis_applications = static_cast<std::uint32_t>(
+        (n + tgf::server::EntityIds::kPerApplication - 1) / tgf::server::EntityIds::kPerApplication);
     cfg.dis_entity_types_file = TGF_DIS_ENTITY_TYPES_FILE;  // as tgf-server publishes them
     cfg.udp.bundle_max_bytes = bundle;
     std::unique_ptr<tgf::bench::DisSink> sink;
@@ -193,9 +204,11 @@ int main(int argc, char** argv) {
     const auto wall0 = Clock::now();
     double wall_s = 0.0;
     std::vector<double> tick_ms;
+    std::vector<std::uint64_t> tick_datagrams;  // datagrams each tick sent (fast time)
     if (!real_time) {
       const auto ticks = static_cast<std::size_t>(std::ceil(duration_s / dt_s - 1e-9));
       tick_ms.reserve(ticks);
+      tick_datagrams.reserve(ticks);
       double next_recommand_s = kRecommandPeriod_s;
       for (std::size_t k = 0; k < ticks; ++k) {
         if (sim.sim_time_s() + 1e-9 >= next_recommand_s) {
@@ -203,8 +216,10 @@ int main(int argc, char** argv) {
           next_recommand_s += kRecommandPeriod_s;
         }
         const auto s = Clock::now();
+        const std::uint64_t sent0 = sim.dis_counters() ? sim.dis_counters()->datagrams : 0;
         sim.tick();
         tick_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - s).count());
+        tick_datagrams.push_back((sim.dis_counters() ? sim.dis_counters()->datagrams : 0) - sent0);
       }
       wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     } else {
@@ -261,6 +276,28 @@ int main(int argc, char** argv) {
       std::printf("sink_datagrams=%llu sink_cpu_percent=%.1f\n",
                   static_cast<unsigned long long>(sink->datagrams()),
                   100.0 * sink->cpu_s() / wall_s);
+    if (dis)
+      std::printf("dis_applications=%u send_calls=%llu datagrams=%llu\n", cfg.dis_applications,
+                  static_cast<unsigned long long>(dis->send_calls),
+                  static_cast<unsigned long long>(dis->datagrams));
+    if (sink)
+      std::printf("sink_receive_buffer=%d sink_drops=%lld sink_applications=%zu\n",
+                  sink->receive_buffer(), static_cast<long long>(sink->drops()),
+                  sink->applications());
+    // The datagram rate per tick once every aircraft is past its first heartbeat period (the
+    // first PDUs and the spread-out first heartbeats are over): even, issue 12 target 5.
+    const auto settled = static_cast<std::size_t>(std::ceil(cfg.dis.thresholds.heartbeat_s / dt_s)) + 1;
+    if (dis && tick_datagrams.size() > settled) {
+      const auto first = tick_datagrams.begin() + static_cast<std::ptrdiff_t>(settled);
+      const auto [lo, hi] = std::minmax_element(first, tick_datagrams.end());
+      double sum = 0.0;
+      for (auto it = first; it != tick_datagrams.end(); ++it) sum += static_cast<double>(*it);
+      const double mean = sum / static_cast<double>(tick_datagrams.end() - first);
+      std::printf("tick_datagrams_mean=%.1f tick_datagrams_min=%llu tick_datagrams_max=%llu "
+                  "tick_datagrams_max_over_mean=%.3f\n",
+                  mean, static_cast<unsigned long long>(*lo), static_cast<unsigned long long>(*hi),
+                  mean > 0.0 ? static_cast<double>(*hi) / mean : 0.0);
+    }
     if (!real_time) {
       const double steps = static_cast<double>(n) * static_cast<double>(tick_ms.size());
       std::printf("ticks=%zu wall_s=%.3f sim_s=%.1f\n", tick_ms.size(), wall_s, sim.sim_time_s());
