@@ -107,6 +107,56 @@ TEST(Monitor, JsonLinesShowWhatWeSent) {
   EXPECT_EQ(out[5].at("entities"), 1);  // the deactivated one is gone
 }
 
+// Several DIS applications (issue 12: more than 65,533 entities): the same entity number under
+// applications 1 and 2 is two entities, each with its own callsign and IFF, and deactivating
+// one leaves the other.
+TEST(Monitor, TheSameEntityNumberUnderTwoApplicationsIsTwoEntities) {
+  const std::string bin = std::string(TGF_BIN_DIR) + "/tgf-monitor";
+  ASSERT_TRUE(std::filesystem::exists(bin)) << bin << " not built (tgf_dis_tests depends on it)";
+  EntityFrame f;
+  f.position = {deg_to_rad(47.0), deg_to_rad(8.0), 3000.0};
+  f.has_transponder = true;
+  f.transponder.mode3a = *parse_squawk("1000");
+  f.pressure_alt_m = 3000.0;
+  DisSettings s1, s2;
+  s2.application = 2;
+  EntityUpdater a(s1, 17, EntityType{}, "APP1E17");
+  EntityUpdater b(s2, 17, EntityType{}, "APP2E17");
+  EntityPdus pa, pb, pd;
+  a.update(f, 0.0, 0.0, pa);
+  EntityFrame g = f;
+  g.transponder.mode3a = *parse_squawk("2000");
+  b.update(g, 0.0, 0.0, pb);
+  a.deactivate(f, 0.1, 0.1, pd);
+  auto bytes = [](const auto& arr, std::size_t n) {
+    return std::vector<std::byte>(arr.begin(), arr.begin() + static_cast<long>(n));
+  };
+  const std::vector<std::vector<std::byte>> grams = {
+      bytes(pa.espdu, pa.espdu_size), bytes(pa.iff, pa.iff_size), bytes(pb.espdu, pb.espdu_size),
+      bytes(pb.iff, pb.iff_size),     bytes(pd.espdu, pd.espdu_size)};
+  FILE* m = ::popen((bin + " --port 0 --bind 127.0.0.1 --json --count 5 --duration 15").c_str(), "r");
+  ASSERT_NE(m, nullptr);
+  std::string line;
+  ASSERT_TRUE(test::read_line(m, line));
+  test::send_loopback(nlohmann::json::parse(line).at("port").get<std::uint16_t>(), grams);
+  std::vector<nlohmann::json> out;
+  while (test::read_line(m, line)) out.push_back(nlohmann::json::parse(line));
+  EXPECT_EQ(::pclose(m), 0);
+  ASSERT_EQ(out.size(), 6u);
+  EXPECT_EQ(out[0].at("id"), "1:1:17");
+  EXPECT_EQ(out[0].at("callsign"), "APP1E17");
+  EXPECT_EQ(out[1].at("callsign"), "APP1E17");
+  EXPECT_EQ(out[1].at("squawk"), "1000");
+  EXPECT_EQ(out[2].at("id"), "1:2:17");
+  EXPECT_EQ(out[2].at("callsign"), "APP2E17");
+  EXPECT_EQ(out[3].at("id"), "1:2:17");
+  EXPECT_EQ(out[3].at("callsign"), "APP2E17");  // not the other application's entity 17
+  EXPECT_EQ(out[3].at("squawk"), "2000");
+  EXPECT_EQ(out[4].at("id"), "1:1:17");
+  EXPECT_EQ(out[4].at("deactivated"), true);
+  EXPECT_EQ(out[5].at("entities"), 1);  // 1:2:17 is still there
+}
+
 TEST(Monitor, TableModeRunsForADuration) {
   const std::string bin = std::string(TGF_BIN_DIR) + "/tgf-monitor";
   ASSERT_TRUE(std::filesystem::exists(bin)) << bin << " not built (tgf_dis_tests depends on it)";
