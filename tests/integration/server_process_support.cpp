@@ -343,7 +343,7 @@ void DisReceiver::handle(const std::byte* data, std::size_t size) {
       v.pitch_deg = units::rad_to_deg(att.pitch_rad);
       v.bank_deg = units::rad_to_deg(att.bank_rad);
       std::lock_guard lock(mutex_);
-      marking_of_[v.pdu.entity_id.entity] = v.marking;
+      marking_of_[entity_key(v.pdu.entity_id)] = v.marking;
       espdus_[v.marking].push_back(std::move(v));
     } else if (type == dis::PduType::iff) {
       dis::IffPdu iff;
@@ -352,7 +352,7 @@ void DisReceiver::handle(const std::byte* data, std::size_t size) {
         continue;
       }
       std::lock_guard lock(mutex_);
-      iff_[iff.emitter.entity].push_back(iff);
+      iff_[entity_key(iff.emitter)].push_back(iff);
     }
   }
 }

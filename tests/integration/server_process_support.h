@@ -184,8 +184,12 @@ class DisReceiver {
   std::atomic<std::uint64_t> decode_errors_{0};
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<EntityView>> espdus_;  // by marking
-  std::map<std::uint16_t, std::string> marking_of_;        // entity number -> marking
-  std::map<std::uint16_t, std::vector<dis::IffPdu>> iff_;  // by emitter entity number
+  // Entities by application and number (several applications: server/entity_ids.h).
+  static std::uint32_t entity_key(const dis::EntityId& id) {
+    return (std::uint32_t{id.application} << 16) | id.entity;
+  }
+  std::map<std::uint32_t, std::string> marking_of_;        // entity key -> marking
+  std::map<std::uint32_t, std::vector<dis::IffPdu>> iff_;  // by emitter entity key
   std::thread thread_;
 };
 

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 #include <utility>
 
 #include "core/error.h"
+#include "dis/entity_updater.h"
 
 namespace tgf::server {
 namespace {
@@ -53,6 +55,20 @@ TEST(EntityIds, SixteenApplicationsHoldAMillionEntitiesEachIdOnce) {
   for (int a = 0; a < 15; ++a) EXPECT_EQ(per_app[a], 65'533u);
   EXPECT_EQ(per_app[15], 1'000'000u - 15u * 65'533u);
   EXPECT_EQ(seen.size(), ids.capacity() / 997);
+}
+
+// Issue 12 target 5 at 250,000 aircraft (4 applications): created in one tick, their
+// heartbeats fall into the 50 ticks of a 5 s period at 10 Hz by their phase
+// (dis::heartbeat_phase of the entity number); every tick gets the mean within 0.5 % (the
+// worst is 0.12 %: each application's numbers are a run from 1, whose phases are near-even).
+TEST(EntityIds, AQuarterMillionOverFourApplicationsSpreadTheirHeartbeatsEvenly) {
+  constexpr std::uint32_t kAircraft = 250'000;
+  const EntityIds ids(1, 4);
+  std::vector<int> bins(50, 0);
+  for (std::uint32_t i = 1; i <= kAircraft; ++i)
+    ++bins[static_cast<std::size_t>(dis::heartbeat_phase(ids.id_of(i).number) * 50.0)];
+  const double mean = kAircraft / 50.0;
+  for (std::size_t b = 0; b < bins.size(); ++b) EXPECT_NEAR(bins[b], mean, 0.005 * mean) << b;
 }
 
 TEST(EntityIds, RefusesAnEmptyOrOutOfRangeSetOfApplications) {
