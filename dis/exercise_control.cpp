@@ -7,7 +7,8 @@ namespace tgf::dis {
 bool ExerciseControl::addressed_to_us(std::uint8_t exercise_id, const EntityId& r) const {
   if (exercise_id != config_.exercise_id) return false;
   const bool site = r.site == config_.site || r.site == kAllSites;
-  const bool app = r.application == config_.application || r.application == kAllApplications;
+  const bool app = r.application == kAllApplications || r.application == config_.application ||
+                   (r.application > config_.application && r.application <= config_.last_application);
   const bool entity = r.entity == kNoEntity || r.entity == kAllEntities;
   return site && app && entity;
 }

@@ -29,6 +29,9 @@ struct ExerciseControlConfig {
   std::uint8_t exercise_id = 1;
   std::uint16_t site = 1;
   std::uint16_t application = 1;
+  /// With several applications (server/entity_ids.h): requests to any of application ..
+  /// last_application are ours; 0 (or below application): application only.
+  std::uint16_t last_application = 0;
 };
 
 enum class ControlAction : std::uint8_t { none, resume, freeze };

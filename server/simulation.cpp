@@ -76,7 +76,8 @@ Simulation::Simulation(const SimulationConfig& config,
         .control = {.version = static_cast<std::uint8_t>(config_.dis.version),
                     .exercise_id = config_.dis.exercise_id,
                     .site = config_.dis.site,
-                    .application = config_.dis.application},
+                    .application = config_.dis.application,
+                    .last_application = traffic_.entity_ids().last_application()},
         .time_reference = config_.dis.time_reference});
   }
   if (!config_.trace_path.empty()) {

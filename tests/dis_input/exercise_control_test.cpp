@@ -86,6 +86,21 @@ TEST(ExerciseControl, OthersAreIgnoredAndCounted) {
   EXPECT_EQ(r.ack_size, 0u);
 }
 
+// Several applications (--dis-applications): a request to any of them freezes the simulation;
+// the acknowledgement comes from the simulation's own application.
+TEST(ExerciseControl, EveryApplicationOfTheRangeIsUs) {
+  ExerciseControlConfig us = kUs;
+  us.last_application = 3104;
+  ExerciseControl c(us);
+  for (const std::uint16_t app : {std::uint16_t{3101}, std::uint16_t{3102}, std::uint16_t{3104}}) {
+    const ControlResult r = c.handle(stop({17, app, 0}, 7), 0x1234);
+    EXPECT_EQ(r.action, ControlAction::freeze) << app;
+    expect_ack(r, AcknowledgeFlag::stop_freeze, 7);
+  }
+  EXPECT_EQ(c.handle(stop({17, 3105, 0}, 1), 0).action, ControlAction::none);
+  EXPECT_EQ(c.handle(stop({17, 3100, 0}, 1), 0).action, ControlAction::none);
+}
+
 TEST(ExerciseControl, RepeatedRequestIsAcknowledgedEachTime) {
   ExerciseControl c(kUs);
   for (int i = 0; i < 3; ++i) {
