@@ -59,7 +59,8 @@ Simulation::Simulation(const SimulationConfig& config,
                        std::shared_ptr<const perf::TypeCatalog> types,
                        const perf::GlobalParams& global)
     : config_(validated(config)),
-      traffic_(std::move(types), global, config.dt_s),
+      traffic_(std::move(types), global, config.dt_s,
+               EntityIds(config.dis.application, config.dis_applications)),
       queue_(config.command_queue_capacity),
       pool_(config.threads),
       tallies_(pool_.size()),
@@ -75,7 +76,8 @@ Simulation::Simulation(const SimulationConfig& config,
         .control = {.version = static_cast<std::uint8_t>(config_.dis.version),
                     .exercise_id = config_.dis.exercise_id,
                     .site = config_.dis.site,
-                    .application = config_.dis.application},
+                    .application = config_.dis.application,
+                    .last_application = traffic_.entity_ids().last_application()},
         .time_reference = config_.dis.time_reference});
   }
   if (!config_.trace_path.empty()) {
