@@ -41,6 +41,7 @@
 #include "server/server_config.h"
 #include "server/simulation.h"
 #include "server/state_digest.h"
+#include "resident_memory.h"
 #include "dis_sink.h"
 #include "soak.h"
 #include "tick_plot.h"
@@ -173,6 +174,8 @@ int main(int argc, char** argv) {
       return code;
     }
     TrafficMix mix(*types, global, seed);
+    // The empty process: the simulation, its type catalogue and worker threads, no aircraft.
+    const std::size_t rss_empty = tgf::bench::resident_bytes();
     const auto t_create = Clock::now();
     for (std::size_t i = 0; i < n; ++i) {
       for (const auto& c : mix.create(i)) {
@@ -186,6 +189,7 @@ int main(int argc, char** argv) {
     std::printf("aircraft=%zu types=%zu threads=%u dt_s=%g duration_s=%g mode=%s dis=%s\n", n,
                 types->size(), threads, dt_s, duration_s, real_time ? "real-time" : "fast",
                 no_dis ? "off" : (sink ? "sink" : dis_dest.c_str()));
+    const std::size_t rss_fleet = tgf::bench::resident_bytes();
     std::printf("create_s=%.3f\n", create_s);
 
     CommandCounts counts;
@@ -233,6 +237,17 @@ int main(int argc, char** argv) {
     }
     const double cpu_s = process_cpu_s() - cpu0;
     if (sink) sink->stop();
+    // After the run, too: the DIS buffers and the route/command state grow while flying.
+    const std::size_t rss_end = tgf::bench::resident_bytes();
+    const auto per_aircraft = [&](std::size_t rss) {
+      return (static_cast<double>(rss) - static_cast<double>(rss_empty)) / static_cast<double>(n);
+    };
+    std::printf("rss_empty_mb=%.1f rss_fleet_mb=%.1f rss_end_mb=%.1f "
+                "bytes_per_aircraft_created=%.0f bytes_per_aircraft=%.0f\n",
+                static_cast<double>(rss_empty) / 1048576.0,
+                static_cast<double>(rss_fleet) / 1048576.0,
+                static_cast<double>(rss_end) / 1048576.0, per_aircraft(rss_fleet),
+                per_aircraft(rss_end));
 
     // What the traffic is doing at the end: the mix must still be a mix.
     std::size_t climbing = 0, descending = 0, turning = 0, non_finite = 0;

@@ -1,12 +1,9 @@
 #include "soak.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,6 +11,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "server/command_parser.h"
+#include "resident_memory.h"
 #include "traffic_mix.h"
 
 namespace tgf::bench {
@@ -25,14 +23,6 @@ using Clock = std::chrono::steady_clock;
 // aircraft is re-commanded about every 30 s (as tgf-bench does).
 constexpr double kRecommandCycle_s = 30.0;
 constexpr std::size_t kSoakWaypoints = 100;
-
-double rss_mb() {
-  std::ifstream in("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  in >> pages_total >> pages_resident;
-  return static_cast<double>(pages_resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) /
-         (1024.0 * 1024.0);
-}
 
 bool finite_state(const server::Flight& f) {
   const auto& x = f.aircraft.state();
@@ -70,7 +60,7 @@ int run_soak(server::Simulation& sim, const perf::TypeCatalog& types,
     }
     callsigns.push_back(TrafficMix::callsign(i));
   }
-  const double rss_start = rss_mb();
+  const double rss_start = resident_mb();
   double rss_max = rss_start, rss_end = rss_start;
   std::printf("soak aircraft=%zu duration_s=%g sample_s=%g seed=%llu rss_start_mb=%.1f\n",
               o.aircraft, o.duration_s, o.sample_s, static_cast<unsigned long long>(o.seed),
@@ -111,7 +101,7 @@ int run_soak(server::Simulation& sim, const perf::TypeCatalog& types,
     }
     std::size_t missing = 0;
     for (const auto& cs : callsigns) missing += present.count(cs) == 0;
-    rss_end = rss_mb();
+    rss_end = resident_mb();
     rss_max = std::max(rss_max, rss_end);
     worst_missing = std::max(worst_missing, missing);
     worst_non_finite = std::max(worst_non_finite, non_finite);
