@@ -73,7 +73,7 @@ inline constexpr std::size_t kMaxLegs = 256;  ///< [PROPOSED] capacity per route
 
 class Route {
  public:
-  Route() { legs_.reserve(16); }
+  Route() = default;
   /// Appends a leg; throws tgf::Error (waypoint id, field, value) when it is not flyable: a TF
   /// without a previous leg, a non-finite position or course, an RF with no radius, too many legs.
   /// Returns false when the leg was merged into the previous one (zero length).

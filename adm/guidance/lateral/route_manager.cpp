@@ -36,11 +36,25 @@ RouteManager::RouteManager(const GuidanceParams& p) : p_(p) {
     throw Error("route manager: guidance parameters out of range (bank_nominal " +
                 std::to_string(p_.bank_nominal_rad) + " rad, lag " + std::to_string(p_.lag_factor) +
                 ", halo " + std::to_string(p_.halo_m) + " m)");
-  cand_.reserve(kMaxLegs);
+}
+
+namespace {
+// What holding() shows before the first hold; built at start-up, so no query allocates.
+const HoldingPattern kNeverHeld;
+}  // namespace
+
+const HoldingPattern& RouteManager::holding() const { return hold_ ? *hold_ : kNeverHeld; }
+
+HoldingPattern& RouteManager::hold_storage() {
+  if (!hold_) hold_ = std::make_unique<HoldingPattern>();
+  return *hold_;
 }
 
 void RouteManager::rebuild_candidates() {
+  // Sized to the route on each route command (between ticks), not to kMaxLegs up front: that
+  // reservation was 24.5 KB of heap per aircraft, most aircraft flying no route at all.
   cand_.clear();
+  cand_.reserve(route_.size());
   for (std::size_t i = 0; i < route_.size(); ++i) {
     CaptureCandidate c;
     c.leg = static_cast<int>(i);
@@ -55,6 +69,7 @@ void RouteManager::rebuild_candidates() {
       c.capturable = true;
     }
     cand_.push_back(c);
+    if (l.type == LegType::HM) hold_storage();  // advance() begins the hold in a tick
   }
 }
 
@@ -187,12 +202,12 @@ void RouteManager::direct_to_off_route(const Waypoint& w) {
 
 bool RouteManager::exit_hold() {
   if (mode_ != GuidanceMode::hold) return false;
-  hold_.exit_at_fix();
+  hold_storage().exit_at_fix();
   return true;
 }
 
 void RouteManager::hold_at(const HoldSpec& s) {
-  hold_.start(s);
+  hold_storage().start(s);
   hm_leg_ = -1;
   mode_ = GuidanceMode::hold;
   route_complete_ = false;
@@ -254,7 +269,7 @@ void RouteManager::advance(const GuidanceInput& in) noexcept {
     const Leg& l = route_[leg_];
     double course = l.course_rad;
     if (std::isnan(course)) course = leg_ > 0 ? cand_[leg_].seg.course_rad : in.track_rad;
-    hold_.begin(l.fix, course, l.turn, l.hold_leg_time_s, l.hold_leg_distance_m, 0.0);
+    hold_->begin(l.fix, course, l.turn, l.hold_leg_time_s, l.hold_leg_distance_m, 0.0);
     mode_ = GuidanceMode::hold;
     hm_leg_ = leg_;
     transition_ = merging_ = false;
@@ -419,15 +434,15 @@ LateralCommand RouteManager::step(const GuidanceInput& in) noexcept {
       return follow(in, 0);
     }
     case GuidanceMode::hold: {
-      const LateralCommand c = hold_.step(in, r_t, p_.dt_s, p_);
-      if (hold_.phase() != HoldPhase::exited) return c;
+      const LateralCommand c = hold_->step(in, r_t, p_.dt_s, p_);
+      if (hold_->phase() != HoldPhase::exited) return c;
       if (hm_leg_ >= 0 && hm_leg_ < static_cast<int>(route_.size())) {  // HM: on with the route
         mode_ = GuidanceMode::route_following;
         leg_ = hm_leg_;
         advance(in);
         return mode_ == GuidanceMode::route_following ? follow(in, 1) : heading_cmd(hold_psi_rad_);
       }
-      hold_heading(hold_.spec().inbound_course_rad);  // expect further clearance: a vector
+      hold_heading(hold_->spec().inbound_course_rad);  // expect further clearance: a vector
       hold_psi_rad_ = wrap_2pi(c.psi_d_rad);
       return c;
     }
@@ -502,8 +517,8 @@ GuidanceStatus RouteManager::status() const {
     leg = cand_[cap_].leg;
   s.leg = leg;
   if (mode_ == GuidanceMode::hold) {
-    s.fix_id = hold_.spec().fix.id;
-    s.cross_track_m = hold_.cross_track_m();
+    s.fix_id = hold_->spec().fix.id;
+    s.cross_track_m = hold_->cross_track_m();
   }
   if (leg >= 0 && leg < static_cast<int>(route_.size())) {
     s.fix_id = route_[leg].fix.id;

@@ -43,6 +43,7 @@
 /// tests/adm/route_following_test.cpp (transitions, cross-track error, RF, CF, FTE),
 /// tests/adm/holding_pattern_test.cpp, tests/guidance_alloc (no allocation).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -134,7 +135,8 @@ class RouteManager {
   /// Leave the hold at the next passage of the fix: an HM leg continues with the route's next
   /// leg, any other hold holds the inbound course (heading hold). false when not holding.
   bool exit_hold();
-  const HoldingPattern& holding() const { return hold_; }
+  /// The hold flown or last flown (a default, never-started pattern before the first hold).
+  const HoldingPattern& holding() const;
   /// Initial-fix capture (seed 12.7): DF through the first fix, then route following.
   void capture_initial_fix();
 
@@ -182,7 +184,10 @@ class RouteManager {
   double rf_prev_ = 0, rf_end_az_ = 0;
   bool rf_have_prev_ = false;
 
-  HoldingPattern hold_;
+  // The hold's state (432 bytes) exists only for an aircraft that was told to hold or given a
+  // route with an HM leg: allocated by those commands, so entering an HM leg in a tick does not.
+  std::unique_ptr<HoldingPattern> hold_;
+  HoldingPattern& hold_storage();
   int hm_leg_ = -1;  // the HM leg being held (-1: a commanded hold)
   int cap_ = -1;  // capture candidate
   DynamicFix dyn_;
