@@ -6,6 +6,7 @@
 /// worker thread touches only its own flights (step, DIS update), so a Flight needs no lock.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -20,10 +21,10 @@ struct Flight {
   Flight(std::string callsign_, const AircraftModel& model, const dynamics::AircraftState& initial,
          const dynamics::Environment& env, const dis::DisSettings& dis_settings,
          std::uint16_t entity_number_, const dis::EntityType& entity_type,
-         const guidance::NavConfig& nav)
+         std::shared_ptr<const guidance::NavConfig> nav)
       : callsign(std::move(callsign_)),
         aircraft(model, initial, env),
-        guidance(nav, callsign, model.dt_s()),
+        guidance(std::move(nav), callsign, model.dt_s()),
         vertical(model.type(), model.global()),
         dis(dis_settings, entity_number_, entity_type, callsign),
         entity_number(entity_number_) {}
@@ -31,10 +32,10 @@ struct Flight {
   Flight(std::string callsign_, const AircraftModel& model, const RunwayPosition& rwy,
          std::string runway_key, double mass_kg, const dynamics::Environment& env,
          const dis::DisSettings& dis_settings, std::uint16_t entity_number_,
-         const dis::EntityType& entity_type, const guidance::NavConfig& nav)
+         const dis::EntityType& entity_type, std::shared_ptr<const guidance::NavConfig> nav)
       : callsign(std::move(callsign_)),
         aircraft(model, rwy, mass_kg, env),
-        guidance(nav, callsign, model.dt_s()),
+        guidance(std::move(nav), callsign, model.dt_s()),
         vertical(model.type(), model.global()),
         dis(dis_settings, entity_number_, entity_type, callsign),
         entity_number(entity_number_),

@@ -16,6 +16,21 @@ const AircraftModel& Traffic::model_for(const perf::AircraftType& type) {
   return *m;
 }
 
+std::shared_ptr<const guidance::NavConfig> Traffic::nav_config(std::uint64_t scenario_seed,
+                                                              guidance::NavSource source,
+                                                              nav::FteKind fte, bool ils_error) {
+  auto& c = nav_configs_[{scenario_seed, source, fte, ils_error}];
+  if (!c) {
+    guidance::NavConfig nav;
+    nav.scenario_seed = scenario_seed;
+    nav.source = source;
+    nav.fte = fte;
+    nav.ils_error = ils_error;
+    c = std::make_shared<const guidance::NavConfig>(nav);
+  }
+  return c;
+}
+
 Flight* Traffic::find(const std::string& callsign) {
   auto it = index_.find(callsign);
   return it == index_.end() ? nullptr : flights_[it->second].get();

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -32,6 +33,11 @@ class Traffic {
   const perf::GlobalParams& global() const { return global_; }
   /// The model of a type, built on first use and shared by every flight of that type.
   const AircraftModel& model_for(const perf::AircraftType& type);
+  /// The navigation configuration of a flight (default error-model parameters with these
+  /// choices), built on first use and shared by every flight that makes the same choices.
+  std::shared_ptr<const guidance::NavConfig> nav_config(std::uint64_t scenario_seed,
+                                                        guidance::NavSource source,
+                                                        nav::FteKind fte, bool ils_error);
 
   Flight* find(const std::string& callsign);
   const Flight* find(const std::string& callsign) const;
@@ -53,6 +59,9 @@ class Traffic {
   perf::GlobalParams global_;
   double dt_s_;
   std::map<const perf::AircraftType*, std::unique_ptr<AircraftModel>> models_;
+  std::map<std::tuple<std::uint64_t, guidance::NavSource, nav::FteKind, bool>,
+           std::shared_ptr<const guidance::NavConfig>>
+      nav_configs_;
   std::vector<std::unique_ptr<Flight>> flights_;
   std::unordered_map<std::string, std::size_t> index_;  // callsign -> flights_ index
   std::uint16_t last_entity_number_ = 0;

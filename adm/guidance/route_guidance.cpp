@@ -3,31 +3,53 @@
 #include <cmath>
 
 #include "adm/guidance/lateral/route_stations.h"
+#include "core/error.h"
 
 namespace tgf::guidance {
 
+namespace {
+// A model that is switched off is still built once, so bad parameters are refused whatever the
+// switches say; only the models in use are kept.
+template <class Model, class... Args>
+std::unique_ptr<Model> model_if(bool on, Args&&... args) {
+  if (on) return std::make_unique<Model>(std::forward<Args>(args)...);
+  [[maybe_unused]] const Model validated(std::forward<Args>(args)...);
+  return nullptr;
+}
+}  // namespace
+
 RouteGuidance::RouteGuidance(const NavConfig& cfg, std::string_view callsign, double dt_s,
                              const GuidanceParams& gp)
-    : cfg_(cfg),
+    : RouteGuidance(std::make_shared<const NavConfig>(cfg), callsign, dt_s, gp) {}
+
+RouteGuidance::RouteGuidance(std::shared_ptr<const NavConfig> shared, std::string_view callsign,
+                             double dt_s, const GuidanceParams& gp)
+    : cfg_(std::move(shared)),
       manager_([&] {
         GuidanceParams q = gp;
         q.dt_s = dt_s;
         return q;
-      }()),
-      gps_(cfg.gps, dt_s,
-           nav::NavRandom(cfg.scenario_seed, nav::stream_key(callsign),
-                          static_cast<std::uint64_t>(nav::ErrorStream::gps))),
-      vor_(cfg.vor_dme, cfg.scenario_seed, nav::stream_key(callsign)),
-      fte_(cfg.fte, cfg.fte_params, dt_s,
-           nav::NavRandom(cfg.scenario_seed, nav::stream_key(callsign),
-                          static_cast<std::uint64_t>(nav::ErrorStream::fte))),
-      ils_(cfg.ils, cfg.scenario_seed, nav::stream_key(callsign)),
-      gs_(cfg.ils_glide_slope, cfg.scenario_seed, nav::stream_key(callsign)) {}
+      }()) {
+  if (!cfg_) throw Error("route guidance: no navigation configuration");
+  const NavConfig& cfg = *cfg_;
+  const std::uint64_t key = nav::stream_key(callsign);
+  gps_ = model_if<nav::GpsError>(
+      cfg.source == NavSource::gps, cfg.gps, dt_s,
+      nav::NavRandom(cfg.scenario_seed, key, static_cast<std::uint64_t>(nav::ErrorStream::gps)));
+  vor_ = model_if<nav::VorDmeError>(cfg.source == NavSource::vor_dme, cfg.vor_dme,
+                                    cfg.scenario_seed, key);
+  fte_ = model_if<nav::FlightTechnicalError>(
+      cfg.fte != nav::FteKind::none, cfg.fte, cfg.fte_params, dt_s,
+      nav::NavRandom(cfg.scenario_seed, key, static_cast<std::uint64_t>(nav::ErrorStream::fte)));
+  ils_ = model_if<nav::IlsLocalizerError>(cfg.ils_error, cfg.ils, cfg.scenario_seed, key);
+  gs_ = model_if<nav::IlsGlideSlopeError>(cfg.ils_error, cfg.ils_glide_slope, cfg.scenario_seed,
+                                          key);
+}
 
 void RouteGuidance::set_localizer(std::optional<Localizer> loc) {
   if (loc && (!beam_ || !loc_ || loc_->key != loc->key)) {
-    beam_.emplace(cfg_.ils, cfg_.scenario_seed, loc->key);  // the runway's bends, same for all
-    gs_beam_.emplace(cfg_.ils_glide_slope, cfg_.scenario_seed, loc->key + "/GS");
+    beam_.emplace(cfg_->ils, cfg_->scenario_seed, loc->key);  // the runway's bends, same for all
+    gs_beam_.emplace(cfg_->ils_glide_slope, cfg_->scenario_seed, loc->key + "/GS");
   }
   loc_ = std::move(loc);
   if (!loc_) {
@@ -146,46 +168,46 @@ void RouteGuidance::update(Aircraft& ac, const dynamics::Environment& env) noexc
   const nav::LatLon truth{x.position.lat_rad, x.position.lon_rad};
   kinematics(ac, env, in_);
   updated_ = true;
-  gps_.step();
-  switch (cfg_.source) {
+  switch (cfg_->source) {
     case NavSource::perfect:
       in_.pos = truth;
       break;
     case NavSource::gps:
-      in_.pos = gps_.estimate(truth);
+      gps_->step();
+      in_.pos = gps_->estimate(truth);
       break;
     case NavSource::vor_dme: {
       const GuidanceStatus st = manager_.status();
       const RouteStations stations(manager_.route());
-      vor_.update(stations, st.mode == GuidanceMode::route_following ? st.leg : -1, st.to_go_m);
-      in_.pos = vor_.estimate(stations, truth);
+      vor_->update(stations, st.mode == GuidanceMode::route_following ? st.leg : -1, st.to_go_m);
+      in_.pos = vor_->estimate(stations, truth);
       break;
     }
   }
   // Seed 9.3: on the localizer the ILS replaces the en-route source (one tick behind the
   // manager's leg selection, which it feeds).
   const bool was_on_loc = on_loc_;
-  on_loc_ = localizer_leg_active() && loc_->in_coverage(truth, cfg_.coverage);
+  on_loc_ = localizer_leg_active() && loc_->in_coverage(truth, cfg_->coverage);
   if (on_loc_) {
     in_.pos =
-        cfg_.ils_error ? ils_.estimate(*beam_, loc_->antenna, loc_->course_rad, truth) : truth;
+        cfg_->ils_error ? ils_->estimate(*beam_, loc_->antenna, loc_->course_rad, truth) : truth;
     // 11.3: d_s = rhumb distance still to go to the localizer fix (the threshold).
-    in_.fte_m = manager_.fte_active()
-                    ? fte_.step_ils(nav::rhumb_inverse(in_.pos, loc_->threshold).s_m)
+    in_.fte_m = manager_.fte_active() && fte_
+                    ? fte_->step_ils(nav::rhumb_inverse(in_.pos, loc_->threshold).s_m)
                     : 0.0;
     double gs_error = 0.0;
-    if (cfg_.ils_error && gs_beam_) {
+    if (cfg_->ils_error && gs_beam_) {
       // d_GS: along the course from the glide-slope antenna (TCH / tan(gamma) past the
       // threshold) back to the aircraft.
       const nav::Line l = nav::rhumb_inverse(loc_->threshold, truth);
       const double past = l.s_m * std::cos(l.azi_rad - loc_->course_rad);
       const double d_gs = loc_->tch_m / std::tan(loc_->gs_angle_rad) - past;
-      gs_error = gs_.displacement_m(*gs_beam_, d_gs, loc_->gs_angle_rad);
+      gs_error = gs_->displacement_m(*gs_beam_, d_gs, loc_->gs_angle_rad);
     }
     ac.set_glide_slope_error(gs_error);
   } else {
     ac.set_glide_slope_error(0.0);
-    in_.fte_m = manager_.fte_active() ? fte_.step_en_route() : 0.0;
+    in_.fte_m = manager_.fte_active() && fte_ ? fte_->step_en_route() : 0.0;
   }
 
   control::LateralCommand cmd = manager_.step(in_);

@@ -13,7 +13,8 @@
 /// heading is commanded. A pilot HDG command should also call manager().hold_heading() so that
 /// route capture stops.
 /// Errors are seeded per aircraft from (scenario seed, callsign) and switchable per scenario and
-/// per aircraft through NavConfig. update() never throws or allocates.
+/// per aircraft through NavConfig; each model has its own random stream, so a model that is off
+/// is neither built nor stepped. update() never throws or allocates.
 /// ILS (seed 9.3, 11.3, 10.2.2.2): with a localizer set (ils_approach(), or set_localizer() for a
 /// route that ends at a runway threshold, see localizer.h) the aircraft is "on the localizer"
 /// while the active or capture leg is the route's last, the localizer's CF leg, and it is inside
@@ -33,6 +34,7 @@
 /// tests/adm/localizer_test.cpp (localizer intercept, tracking and error statistics).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
 
@@ -71,6 +73,10 @@ class RouteGuidance {
   /// Throws tgf::Error on invalid error-model parameters.
   RouteGuidance(const NavConfig& cfg, std::string_view callsign, double dt_s,
                 const GuidanceParams& gp = {});
+  /// The same with a configuration shared by many aircraft (cfg not null): the server's flights
+  /// share one per scenario and nav choice rather than holding 300 bytes each.
+  RouteGuidance(std::shared_ptr<const NavConfig> cfg, std::string_view callsign, double dt_s,
+                const GuidanceParams& gp = {});
 
   RouteManager& manager() { return manager_; }
   const RouteManager& manager() const { return manager_; }
@@ -96,7 +102,7 @@ class RouteGuidance {
   GuidanceInput present_input(const Aircraft& ac, const dynamics::Environment& env) const;
   /// The speed the hold has the aircraft fly (CAS [m/s]; 0: none, or released by a SPD).
   double holding_speed_cas_mps() const { return hold_cas_mps_; }
-  const NavConfig& config() const { return cfg_; }
+  const NavConfig& config() const { return *cfg_; }
   /// Ticks whose guidance target was not finite and was dropped (the aircraft kept its last).
   long faults() const { return faults_; }
 
@@ -106,13 +112,15 @@ class RouteGuidance {
                   GuidanceInput& in) const noexcept;
   void holding_speed(Aircraft& ac, GuidanceMode mode) noexcept;
 
-  NavConfig cfg_;
+  std::shared_ptr<const NavConfig> cfg_;  ///< never null
   RouteManager manager_;
-  nav::GpsError gps_;
-  nav::VorDmeError vor_;
-  nav::FlightTechnicalError fte_;
-  nav::IlsLocalizerError ils_;
-  nav::IlsGlideSlopeError gs_;
+  // Only the error models cfg_ switches on exist (the others are validated and dropped at
+  // construction): together they are 970 bytes, and most aircraft fly with none of them.
+  std::unique_ptr<nav::GpsError> gps_;             ///< source gps
+  std::unique_ptr<nav::VorDmeError> vor_;          ///< source vor_dme
+  std::unique_ptr<nav::FlightTechnicalError> fte_;  ///< fte != none
+  std::unique_ptr<nav::IlsLocalizerError> ils_;    ///< ils_error
+  std::unique_ptr<nav::IlsGlideSlopeError> gs_;    ///< ils_error
   std::optional<Localizer> loc_;
   std::optional<nav::IlsBeamProfile> beam_;
   std::optional<nav::IlsBeamProfile> gs_beam_;  ///< the runway's glide-slope bends

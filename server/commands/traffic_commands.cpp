@@ -32,14 +32,10 @@ std::uint16_t add_flight(std::unique_ptr<Flight> flight, SimulationContext& ctx)
   return ctx.traffic.add(std::move(flight)).entity_number;
 }
 
-guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx) {
-  guidance::NavConfig nav;
-  nav.scenario_seed = ctx.seed;
+std::shared_ptr<const guidance::NavConfig> nav_for(const std::string& callsign,
+                                                   SimulationContext& ctx) {
   const NavChoice& choice = ctx.airspace.nav_for(callsign);
-  nav.source = choice.source;
-  nav.fte = choice.fte;
-  nav.ils_error = choice.ils_error;
-  return nav;
+  return ctx.traffic.nav_config(ctx.seed, choice.source, choice.fte, choice.ils_error);
 }
 
 /// The type of a new flight, or nullptr with `error` set: the callsign must be free and the

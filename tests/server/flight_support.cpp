@@ -30,7 +30,7 @@ std::unique_ptr<Flight> cruising_a320(Traffic& traffic, const std::string& calls
   const dis::EntityType et = dis::generic_entity_type(dis::Propulsion::jet, 2,
                                                       dis::WakeClass::medium, type->m_max_kg);
   return std::make_unique<Flight>(callsign, traffic.model_for(*type), x, env, dis, entity, et,
-                                  guidance::NavConfig{});
+                                  std::make_shared<const guidance::NavConfig>());
 }
 
 }  // namespace tgf::server::test
