@@ -14,6 +14,7 @@ VerticalGuidance::VerticalGuidance(const perf::AircraftType& type, const perf::G
     : planner_(type, g), type_(&type) {}
 
 void VerticalGuidance::resume() {
+  if (!fixes_) fixes_ = std::make_unique<std::array<PlannedFix, kMaxPlannedFixes>>();
   altitudes_ = speeds_ = true;
   planner_.reset();
   reported_miss_ = -1;
@@ -25,14 +26,17 @@ void VerticalGuidance::update(Aircraft& ac, const guidance::RouteManager& m,
   const bool on_route = (mode == guidance::GuidanceMode::route_following ||
                          mode == guidance::GuidanceMode::automatic_capture) &&
                         ac.phase() == FlightPhase::airborne;
+  // Without fix storage (no route command yet) the fixes go to this thread's buffer: same plan.
+  thread_local std::array<PlannedFix, kMaxPlannedFixes> scratch;
+  std::array<PlannedFix, kMaxPlannedFixes>& fixes = fixes_ ? *fixes_ : scratch;
   n_ = 0;
   if (on_route) {
     const guidance::GuidanceStatus st = m.status();
     if (!st.route_complete)
-      n_ = restricted_fixes_ahead(m.route(), st.leg, st.to_go_m, std::span<PlannedFix>(fixes_));
+      n_ = restricted_fixes_ahead(m.route(), st.leg, st.to_go_m, std::span<PlannedFix>(fixes));
   }
   for (int i = 0; i < n_; ++i) {
-    Restriction& r = fixes_[static_cast<std::size_t>(i)].restriction;
+    Restriction& r = fixes[static_cast<std::size_t>(i)].restriction;
     if (!altitudes_) r.altitude = {};
     if (!speeds_) r.speed = {};
   }
@@ -63,7 +67,7 @@ void VerticalGuidance::update(Aircraft& ac, const guidance::RouteManager& m,
       pin.descent_mach = type_->average_speeds().m_des;
       break;
   }
-  pin.fixes = std::span<const PlannedFix>(fixes_.data(), static_cast<std::size_t>(n_));
+  pin.fixes = std::span<const PlannedFix>(fixes.data(), static_cast<std::size_t>(n_));
   VerticalTarget v = n_ > 0 ? planner_.step(pin) : VerticalTarget{};
   if (n_ == 0) planner_.reset();
   if (v.active && !altitudes_) {

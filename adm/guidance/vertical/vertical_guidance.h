@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "adm/aircraft.h"
 #include "adm/guidance/lateral/guidance_laws.h"
@@ -44,16 +45,18 @@ class VerticalGuidance {
 
   void suspend_altitudes() { altitudes_ = false; }
   void suspend_speeds() { speeds_ = false; }
-  /// A route command: restrictions flown again, planned afresh.
+  /// A route command: restrictions flown again, planned afresh. May allocate (the fix storage).
   void resume();
   bool altitudes_suspended() const { return !altitudes_; }
   bool speeds_suspended() const { return !speeds_; }
 
   /// The planner's last answer (inactive when nothing is flown).
   const VerticalTarget& target() const { return target_; }
-  /// The restricted fixes ahead at the last update (ids are route leg indices).
-  int fix_count() const { return n_; }
-  const PlannedFix& fix(int i) const { return fixes_[static_cast<std::size_t>(i)]; }
+  /// The restricted fixes ahead at the last update (ids are route leg indices). Kept once a
+  /// route command has called resume() (0 before: the planner then works in a per-thread
+  /// buffer, so an aircraft that never had a route carries no fix storage).
+  int fix_count() const { return fixes_ ? n_ : 0; }
+  const PlannedFix& fix(int i) const { return (*fixes_)[static_cast<std::size_t>(i)]; }
   /// True from the update that first predicts a miss at a fix until clear_new_miss() (the
   /// caller logs it then, outside the tick).
   bool new_miss() const { return new_miss_; }
@@ -62,7 +65,7 @@ class VerticalGuidance {
  private:
   CrossingPlanner planner_;
   const perf::AircraftType* type_;
-  std::array<PlannedFix, kMaxPlannedFixes> fixes_{};
+  std::unique_ptr<std::array<PlannedFix, kMaxPlannedFixes>> fixes_;  ///< from the first resume()
   int n_ = 0;
   VerticalTarget target_;
   bool altitudes_ = true, speeds_ = true;
