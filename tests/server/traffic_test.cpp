@@ -71,5 +71,32 @@ TEST_F(TrafficTest, FlightsOfOneTypeShareOneModel) {
   EXPECT_EQ(&traffic.model_for(*b744), &traffic.model_for(*b744));
 }
 
+// Flights making the same navigation choices share one NavConfig (300 bytes each otherwise);
+// a different seed or choice gets its own, with exactly those choices and default parameters.
+TEST_F(TrafficTest, NavConfigIsSharedPerSeedAndChoice) {
+  using guidance::NavSource;
+  const auto a = traffic.nav_config(7, NavSource::gps, nav::FteKind::none, false);
+  const auto b = traffic.nav_config(7, NavSource::gps, nav::FteKind::none, false);
+  EXPECT_EQ(a.get(), b.get());
+  const auto c = traffic.nav_config(8, NavSource::gps, nav::FteKind::none, false);
+  const auto d = traffic.nav_config(7, NavSource::vor_dme, nav::FteKind::none, false);
+  const auto e = traffic.nav_config(7, NavSource::gps, nav::FteKind::none, true);
+  for (const auto* other : {c.get(), d.get(), e.get()}) EXPECT_NE(other, a.get());
+  EXPECT_EQ(a->scenario_seed, 7u);
+  EXPECT_EQ(a->source, NavSource::gps);
+  EXPECT_EQ(d->source, NavSource::vor_dme);
+  EXPECT_TRUE(e->ils_error);
+  const guidance::NavConfig defaults;
+  EXPECT_EQ(a->gps.north.sigma_p, defaults.gps.north.sigma_p);
+  EXPECT_EQ(a->gps.scale, defaults.gps.scale);
+}
+
+// Issue 12 target 2 (docs/performance.md, "Memory per aircraft"): a Flight was 5200 bytes, 2688
+// after moving the cold state out. This guards against inline storage creeping back (a reserved
+// buffer or an error model held by value); raise it only with a reason in that table.
+TEST(FlightSize, StaysWithinTheMeasuredBudget) {
+  EXPECT_LE(sizeof(Flight), 2816u);
+}
+
 }  // namespace
 }  // namespace tgf::server
