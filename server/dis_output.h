@@ -95,7 +95,9 @@ class DisOutput {
   const dis::PcapWriter* recorder() const { return recorder_.get(); }
 
  private:
-  struct WorkerBuffer {
+  // Each worker appends to its own buffer every flight; a cache line of its own keeps one
+  // worker's vector ends and scratch from sharing a line with the next worker's.
+  struct alignas(64) WorkerBuffer {
     std::vector<std::byte> bytes;                           // encoded PDUs back to back
     std::vector<std::pair<std::size_t, std::size_t>> pdus;  // (offset, size)
     dis::EntityPdus scratch;
