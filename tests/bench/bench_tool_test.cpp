@@ -1,7 +1,7 @@
 // tgf-bench end to end (the built binary, DIS only to its own 127.0.0.1 sink): the two
 // last-line formats scripts rely on, the same state digest for the same seed at 1 and 2 worker
 // threads (the traffic mix and the tick are deterministic in fast time), a different one for
-// another seed, and a clean error exit on bad arguments.
+// another seed, the memory line, and a clean error exit on bad arguments.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -65,6 +65,22 @@ TEST(BenchTool, FastTimeEndsWithAircraftStepsPerSecond) {
   EXPECT_GT(std::stoi(r.value("climbing")), 0);
   EXPECT_GT(std::stoi(r.value("descending")), 0);
   EXPECT_GT(std::stoi(r.value("turning")), 0);
+}
+
+// The memory line: RSS of the empty process and per aircraft over it. 2000 aircraft are 5-6 MB,
+// far above the page granularity and the allocator's slack. The bound is issue 12's budget
+// with room (docs/performance.md: 2.8 KB measured; 12.5 KB before the cold state moved out).
+TEST(BenchTool, ReportsResidentMemoryPerAircraft) {
+  const BenchRun r = bench("--aircraft 2000 --duration 1 --threads 1 --no-dis");
+  ASSERT_EQ(r.status, 0);
+  const double empty_mb = std::stod(r.value("rss_empty_mb"));
+  const double fleet_mb = std::stod(r.value("rss_fleet_mb"));
+  EXPECT_GT(empty_mb, 1.0);
+  EXPECT_GT(fleet_mb, empty_mb + 2000 * 1024 / 1048576.0);  // more than 1 KB per aircraft
+  const double per_aircraft = std::stod(r.value("bytes_per_aircraft_created"));
+  EXPECT_GT(per_aircraft, 1024.0);
+  EXPECT_LT(per_aircraft, 4096.0);
+  EXPECT_GE(std::stod(r.value("bytes_per_aircraft")), per_aircraft * 0.99);
 }
 
 TEST(BenchTool, RealTimeEndsWithLatenessAndCpu) {
