@@ -49,14 +49,10 @@ Reply traffic_full(const Traffic& traffic) {
                           "-" + std::to_string(ids.last_application()) + ")");
 }
 
-guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx) {
-  guidance::NavConfig nav;
-  nav.scenario_seed = ctx.seed;
+std::shared_ptr<const guidance::NavConfig> nav_for(const std::string& callsign,
+                                                   SimulationContext& ctx) {
   const NavChoice& choice = ctx.airspace.nav_for(callsign);
-  nav.source = choice.source;
-  nav.fte = choice.fte;
-  nav.ils_error = choice.ils_error;
-  return nav;
+  return ctx.traffic.nav_config(ctx.seed, choice.source, choice.fte, choice.ils_error);
 }
 
 /// The type of a new flight, or nullptr with `error` set: the callsign must be free and the
