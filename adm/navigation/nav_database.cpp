@@ -110,6 +110,28 @@ void NavDatabase::define_fix(const std::string& id, const LatLon& pos) {
   if (!counted) ++user_fixes_;
 }
 
+bool NavDatabase::add_fix(Fix f) {
+  const std::string id = f.id;
+  return fixes_.try_emplace(id, std::move(f)).second;
+}
+
+bool NavDatabase::add_navaid(Navaid n) {
+  const std::string id = n.id;
+  return navaids_.try_emplace(id, std::move(n)).second;
+}
+
+bool NavDatabase::add_airport(Airport a) {
+  const std::string id = a.id;
+  return airports_.try_emplace(id, std::move(a)).second;
+}
+
+bool NavDatabase::add_runway(std::string_view airport, Runway r) {
+  const auto it = airports_.find(airport);
+  if (it == airports_.end() || it->second.runway(r.id) != nullptr) return false;
+  it->second.runways.push_back(std::move(r));
+  return true;
+}
+
 const Fix* NavDatabase::fix(std::string_view id) const {
   const auto it = fixes_.find(id);
   return it == fixes_.end() ? nullptr : &it->second;

@@ -99,6 +99,15 @@ class NavDatabase {
   std::size_t max_user_fixes() const { return max_user_fixes_; }
   std::size_t user_fix_count() const { return user_fixes_; }
 
+  /// Bulk nav data (adm/navigation/xplane_navdata.h): adds an entry unless its id is taken
+  /// (the first definition of a duplicated id wins); false when it was taken. No validation
+  /// beyond the reader's.
+  bool add_fix(Fix f);
+  bool add_navaid(Navaid n);
+  bool add_airport(Airport a);
+  /// Adds a runway end to a known airport; false when the airport is unknown or has the end.
+  bool add_runway(std::string_view airport, Runway r);
+
   const Fix* fix(std::string_view id) const;
   const Navaid* navaid(std::string_view id) const;
   const Airport* airport(std::string_view id) const;
@@ -120,8 +129,10 @@ class NavDatabase {
   std::size_t max_user_fixes_ = kDefaultMaxUserFixes, user_fixes_ = 0;
 };
 
-/// Start-up helper (the one I/O exception of adm): loads every *.yaml file of a directory in
-/// name order. Throws tgf::Error naming the file on a read or parse error.
+/// Start-up helper (the one I/O exception of adm): loads a directory's nav data in BlueSky's
+/// and X-Plane's text formats first (nav.dat, fix.dat, airports.dat, apt.dat, where present;
+/// adm/navigation/xplane_navdata.h), then every *.yaml file in name order, so tgf's own files
+/// redefine what they name. Throws tgf::Error naming the file on a read or parse error.
 NavDatabase load_navdata_directory(const std::string& dir);
 
 }  // namespace tgf::nav
