@@ -5,10 +5,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "server/argument.h"
 #include "server/command_parser.h"
 #include "server/command_spec.h"
 
@@ -146,6 +149,21 @@ std::string join(const std::vector<std::string>& words) {
   return out;
 }
 
+// BlueSky's runway names: "RW18L", "RWY18L" -> "18L".
+std::string runway_name(std::string_view rw) {
+  std::string r = upper(rw).substr(2);
+  if (r.starts_with("Y")) r.erase(0, 1);
+  return r;
+}
+
+// A named position: "EHAM/RW18L" -> "EHAM/18L"; a fix, navaid or airport unchanged.
+std::string named_position(std::string_view pos) {
+  std::string p = upper(pos);
+  if (const auto rw = p.find("/RW"); rw != std::string::npos)
+    p = p.substr(0, rw) + "/" + runway_name(std::string_view(p).substr(rw + 1));
+  return p;
+}
+
 // Arguments after the verb, rewritten by the tgf argument type they fill.
 void normalise_arguments(const CommandSpec& spec, std::vector<std::string>& args,
                          std::vector<std::string>& notes) {
@@ -174,14 +192,90 @@ void normalise_arguments(const CommandSpec& spec, std::vector<std::string>& args
         a = expand_exponent(a);
         break;
       case ArgType::callsign:
+        a = bluesky_callsign(a);
+        break;
       case ArgType::aircraft_type:
-      case ArgType::waypoint:
         a = upper(a);
+        break;
+      case ArgType::waypoint:
+        a = named_position(a);
         break;
       default:
         break;
     }
   }
+}
+
+// BlueSky's CRE acid,type,pos,[hdg,alt,spd] (traffic.py cre: hdg the position's reference
+// heading, alt 0, spd 0 when left out; pos a lat,lon pair, a fix, navaid, airport, runway or
+// aircraft). Returns the tgf line, or nullopt to leave CRE to the generic path (lat/lon form).
+std::optional<DialectResult> translate_cre(std::vector<std::string> args,
+                                           std::vector<std::string>& notes) {
+  if (args.size() < 3) return std::nullopt;
+  std::vector<std::string> rest;
+  std::string pos;
+  const bool latlon = looks_like_lat(args[2]) && args.size() >= 4;
+  if (latlon) {
+    rest.assign(args.begin() + 4, args.end());
+  } else if (args.size() >= 4 && upper(args[3]).starts_with("RW") &&
+             args[2].find('/') == std::string::npos) {  // EHEH RWY03: airport and runway
+    pos = upper(args[2]) + "/" + runway_name(args[3]);
+    rest.assign(args.begin() + 4, args.end());
+  } else {
+    pos = named_position(args[2]);
+    rest.assign(args.begin() + 3, args.end());
+  }
+  if (rest.size() > 3) return std::nullopt;  // let the parser say what is wrong
+  const bool state_given = !rest.empty();
+  rest.resize(3);
+  std::string& hdg = rest[0];
+  std::string& alt = rest[1];
+  std::string& spd = rest[2];
+  if (alt.empty()) alt = "0";
+  if (spd.empty()) spd = "0";
+  double v = 0.0;
+  const bool on_ground = is_number(expand_exponent(alt), v) && v <= 0.0;
+  const std::string acid = bluesky_callsign(args[0]);
+  const std::string type = upper(args[1]);
+  DialectResult r;
+  if (!latlon && pos.find('/') != std::string::npos && on_ground) {
+    // On a runway at 0 ft: tgf's runway form, parked at the threshold on the runway course.
+    if (!(hdg.empty() || hdg == "*"))
+      notes.push_back(fmt::format("heading {} ignored: on the runway, on its course", hdg));
+    if (state_given)
+      notes.push_back("on the runway at 0 ft: parked at the threshold, ready for TAKEOFF "
+                      "(BlueSky accelerates it on a SPD)");
+    r.lines.push_back(fmt::format("CRE {},{},{}", acid, type, pos));
+    r.notes = std::move(notes);
+    return r;
+  }
+  // BlueSky's casormach: a value up to 0.1 is CAS, so 0 is 0 kt, below every type's minimum.
+  if (is_number(expand_exponent(spd), v) && v <= 0.1) {
+    notes.push_back(fmt::format("speed {} is {} kt CAS in BlueSky; read as {} kt, below every "
+                                "type's minimum (created at the nearest flyable speed)",
+                                spd, plain(v), plain(kLimits.min_cas_kt)));
+    spd = plain(kLimits.min_cas_kt);
+  }
+  if (latlon && hdg.empty()) hdg = "0";  // BlueSky's default: the unset reference heading
+  if (hdg == "*") {
+    if (latlon) {
+      notes.push_back("heading * at a lat/lon is 0 (BlueSky's reference heading is unset)");
+      hdg = "0";
+    } else {
+      hdg.clear();  // the position's reference heading: a runway's course, else 0
+    }
+  }
+  std::vector<std::string> line{acid, type};
+  if (latlon) {  // tgf's first form: callsign type lat lon hdg alt spd
+    line.insert(line.end(), {args[2], args[3], hdg, alt, spd});
+  } else {  // tgf's form at a point: callsign type point alt spd [hdg]
+    line.insert(line.end(), {pos, alt, spd, hdg});
+  }
+  const CommandSpec* spec = find_command_form("CRE", line.size());
+  normalise_arguments(*spec, line, notes);
+  r.lines.push_back("CRE " + join(line));
+  r.notes = std::move(notes);
+  return r;
 }
 
 }  // namespace
@@ -208,6 +302,24 @@ SkipKind bluesky_verb_kind(std::string_view v) {
   if (in(kTrafficVerbs, v)) return SkipKind::traffic;
   if (in(kDisplayVerbs, v)) return SkipKind::display;
   return SkipKind::none;
+}
+
+std::string bluesky_callsign(std::string_view callsign) {
+  std::string c;
+  for (const char ch : upper(callsign))
+    if (std::isalnum(static_cast<unsigned char>(ch))) c += ch;  // PH-OPN -> PHOPN
+  if (c.empty()) return upper(callsign);  // nothing to keep: the parser says why
+  if (std::isdigit(static_cast<unsigned char>(c.front()))) c.insert(c.begin(), 'X');
+  const std::size_t max = kLimits.max_callsign_chars;
+  if (c.size() <= max) return c;
+  // Too long: the first max - 3 characters and three base-36 digits of a hash (FNV-1a) of
+  // the whole name, so callsigns that share their first characters stay apart.
+  std::uint32_t h = 2166136261u;
+  for (const char ch : upper(callsign)) h = (h ^ static_cast<unsigned char>(ch)) * 16777619u;
+  constexpr std::string_view digits = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+  std::string out = c.substr(0, max - 3);
+  for (int i = 0; i < 3; ++i, h /= 36) out += digits[h % 36];
+  return out;
 }
 
 DialectResult translate_bluesky(std::string_view command, int& waypoint_counter) {
@@ -251,12 +363,11 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     return r;
   }
   std::vector<std::string> args(words.begin() + 1, words.end());
-  if (spec->verb == "CRE" && args.size() == 4 && upper(args[3]).starts_with("RW") &&
-      args[2].find('/') == std::string::npos) {  // CRE acid type KJFK RW22R: on the runway
-    std::string rwy = upper(args[3]).substr(2);
-    if (rwy.starts_with("Y")) rwy.erase(0, 1);
-    args[2] = upper(args[2]) + "/" + rwy;
-    args.pop_back();
+  if (spec->verb == "CRE") {
+    if (std::optional<DialectResult> cre = translate_cre(args, r.notes)) {
+      cre->verb = verb;
+      return *std::move(cre);
+    }
   }
   spec = find_command_form(spec->verb, args.size());  // CRE's position or runway form
   if (spec->verb == "PAUSE" || spec->verb == "OP") {
@@ -274,9 +385,7 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
       args.insert(args.begin() + 1, name);
     } else if (args.size() >= 3 && upper(args[2]).starts_with("RW") &&
                args[1].find('/') == std::string::npos) {
-      std::string rwy = upper(args[2]).substr(2);
-      if (rwy.starts_with("Y")) rwy.erase(0, 1);
-      args[1] = upper(args[1]) + "/" + rwy;
+      args[1] = upper(args[1]) + "/" + runway_name(args[2]);
       args.erase(args.begin() + 2);
     }
     if (args.size() > 4) {

@@ -9,7 +9,11 @@
 ///   latitude/longitude in DMS (N52'35'06.44", E004'23'10) -> decimal degrees
 ///   ADDWPT acid lat,lon ...  -> DEFWPT of a generated name, then ADDWPT of that name
 ///   ADDWPT acid LEMD RW18R   -> ADDWPT acid LEMD/18R (airport and runway as two words)
-///   CRE acid type KJFK RW22R -> CRE acid type KJFK/22R (tgf's form: parked on the runway)
+///   CRE acid type KJFK RW22R [*] [0 0] -> CRE acid type KJFK/22R (parked on the runway)
+///   CRE acid type FIX|APT/RWY hdg|* alt spd -> tgf's CRE at a named point (hdg * omitted: the
+///     runway's course, else 0, as BlueSky's reference heading); speed 0 (<= 0.1: BlueSky's
+///     CAS) -> the lowest speed tgf reads, created at the nearest flyable speed
+///   callsigns -> bluesky_callsign()
 ///   DEFWPT name lat lon type -> the optional type dropped (tgf waypoints have no type)
 ///   WIND lat lon alt dir spd [alt dir spd ...] -> one WIND per layer; an empty altitude is '*'
 ///   HOLD -> PAUSE (tgf's alias); QUIT/EXIT -> end of the script (`quit`)
@@ -45,6 +49,14 @@ struct DialectResult {
 /// Translates one command (no time stamp, no ';'). `waypoint_counter` numbers the generated
 /// waypoint names (BSK1, BSK2, ...) across a script.
 DialectResult translate_bluesky(std::string_view command, int& waypoint_counter);
+
+/// A BlueSky callsign as a tgf callsign (a letter first, letters and digits, at most
+/// kLimits.max_callsign_chars: the Mode S flight id's 8 characters): characters other than
+/// letters and digits dropped (PH-OPN -> PHOPN), an 'X' before a leading digit (1AB -> X1AB),
+/// and a longer name cut to its first 5 characters plus 3 base-36 digits of a hash of the
+/// whole name (B738H18RARTIP -> B738Hxyz), so names that share a prefix stay apart. The same
+/// name always maps to the same callsign, so every later line finds the aircraft.
+std::string bluesky_callsign(std::string_view callsign);
 
 /// The class of a BlueSky verb tgf has no command for; SkipKind::none when tgf has it or it is
 /// not a BlueSky verb.

@@ -79,6 +79,18 @@ struct CreateOnRunway {
   std::string type;
   std::string runway;  ///< "KJFK/22R"
 };
+/// CRE callsign type POINT alt spd [hdg]: create an aircraft at a named point (a fix, navaid,
+/// airport, AIRPORT/RWY threshold or another aircraft), BlueSky's CRE at a position name. The
+/// heading defaults to the runway's course at a runway threshold, else 0 (BlueSky's
+/// reference heading).
+struct CreateAtPoint {
+  std::string callsign;
+  std::string type;
+  std::string point;
+  double alt_m = 0.0;
+  SpeedTarget speed;
+  std::optional<double> hdg_rad;
+};
 /// TAKEOFF / CTO: take-off clearance of an aircraft parked on a runway, optionally with the
 /// initial cleared altitude (default 6,000 ft above the runway, seed 5.2.2).
 struct TakeOff {
@@ -227,7 +239,7 @@ struct Quit {};
 
 using Command =
     std::variant<CreateAircraft, DeleteAircraft, QueryPosition, SetHeading, SetAltitude, SetSpeed,
-                 CreateOnRunway, TakeOff, SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint,
+                 CreateOnRunway, CreateAtPoint, TakeOff, SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint,
                  AddWaypoint, AssignRoute, DirectTo, CrossFix, CaptureRoute, InterceptRoute,
                  FlyIls, GoAround, HoldAtFix, SetWind, Pause, Resume, SetRate,
                  ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit>;

@@ -229,6 +229,20 @@ constexpr std::array kTable = {
             "runway course at the runway elevation, in the take-off configuration with the gear "
             "down, ready for TAKEOFF. Refused if the airport or runway is unknown.",
     .example = "CRE DAL12 B738 KJFK/22R"}),
+  // The third form of CRE: at a named point (BlueSky's CRE at a fix, airport or runway).
+  declare<&commands::create_at_point>({
+    .verb = "CRE", .aliases = {"CREATE"}, .group = "Traffic",
+    .args = {arg<&CreateAtPoint::callsign>("callsign", A::callsign),
+             arg<&CreateAtPoint::type>("type", A::aircraft_type),
+             arg<&CreateAtPoint::point>("point", A::waypoint),
+             arg<&CreateAtPoint::alt_m>("alt", A::altitude),
+             arg<&CreateAtPoint::speed>("spd", A::speed),
+             arg<&CreateAtPoint::hdg_rad>("hdg", A::heading, kOptional)},
+    .help = "Create an aircraft over a named point (a fix, navaid, airport reference point, "
+            "AIRPORT/RWY threshold, or another aircraft's position), flying a heading (deg true; "
+            "left out: the runway's course at a runway threshold, else 0, as BlueSky) at an "
+            "altitude and speed; otherwise as the first form.",
+    .example = "CRE KLM124 A320 KJFK/22R 2000 160"}),
   declare<&commands::takeoff>({
     .verb = "TAKEOFF", .aliases = {"CTO"}, .group = "Traffic",
     .args = {arg<&TakeOff::callsign>("callsign", A::callsign),

@@ -10,6 +10,7 @@
 #include "server/command_parser.h"
 #include "server/command_spec.h"
 #include "server/command_text.h"
+#include "server/commands/traffic_commands.h"
 #include "server/commands/vertical_report.h"
 #include "server/server_settings.h"
 #include "server/state_digest.h"
@@ -113,11 +114,12 @@ void Simulation::load(const Scenario& scenario) {
   // A replay takes every command from its journal, the t = 0 lines included.
   timeline_ = replay_ ? std::vector<ScenarioEntry>{} : scenario.entries;
   timeline_next_ = 0;
+  scenario_lenient_ = scenario.lenient;
   source_ = "scenario";
   // Entries at t = 0 run now, so a scenario that cannot start fails at load with its line.
   while (timeline_next_ < timeline_.size() && timeline_[timeline_next_].time_s <= 0.0) {
     const auto& e = timeline_[timeline_next_++];
-    const Reply r = apply(e.command);
+    const Reply r = apply_scenario_entry(e);
     if (r.ok) continue;
     const std::string what = scenario_entry_where(scenario_name_, e) +
                              std::string(to_string(r.code)) + " " + r.message;
@@ -133,7 +135,7 @@ void Simulation::apply_due_scenario_commands() {
   while (timeline_next_ < timeline_.size() &&
          timeline_[timeline_next_].time_s <= run_.sim_time_s + 1e-9) {
     const auto& e = timeline_[timeline_next_++];
-    const Reply r = apply(e.command);
+    const Reply r = apply_scenario_entry(e);
     if (!r.ok)
       spdlog::warn("scenario {}at t={:.2f}s: {} {}", scenario_entry_where(scenario_name_, e),
                    run_.sim_time_s, to_string(r.code), r.message);
@@ -468,6 +470,25 @@ void Simulation::check_replay_end() {
     spdlog::info("replay: tick {} state_digest={} as in {}", ticks_, digest_hex(final_digest_),
                  name);
   }
+}
+
+Reply Simulation::apply_scenario_entry(const ScenarioEntry& e) {
+  const Reply r = apply(e.command);
+  if (r.ok && r.data.is_object() && r.data.contains("warning"))
+    spdlog::warn("scenario {}{}", scenario_entry_where(scenario_name_, e),
+                 r.data["warning"].get<std::string>());
+  if (r.ok || !scenario_lenient_ || r.code != ErrorCode::rejected) return r;
+  const SimulationContext ctx = context();
+  Reply unresolved;
+  const std::optional<CreateAircraft> cre = commands::resolved_create(e.command, ctx, unresolved);
+  if (!cre) return r;
+  const std::optional<commands::FlyableCreate> fit = commands::nearest_flyable(*cre, ctx);
+  if (!fit) return r;
+  const Reply again = apply(Command{fit->create});
+  if (again.ok)
+    spdlog::warn("scenario {}{} (BlueSky creates it outside the envelope; tgf cannot fly it "
+                 "there)", scenario_entry_where(scenario_name_, e), fit->why);
+  return again.ok ? again : r;
 }
 
 Reply Simulation::apply(const Command& command) {

@@ -131,6 +131,11 @@ class Simulation final : public CommandHandler {
   /// is answered NOT_ALLOWED (a control session answers those itself).
   Reply apply(const Command& command) override;
 
+  /// A scenario line as the timeline applies it: applied; in a lenient scenario (the loaded
+  /// one's) a CRE outside its type's envelope is applied again at the nearest flyable state
+  /// (commands::nearest_flyable), with a warning; a reply's data "warning" is logged.
+  Reply apply_scenario_entry(const ScenarioEntry& e);
+
   double sim_time_s() const { return run_.sim_time_s; }
   bool paused() const { return run_.stopped(); }
   std::size_t aircraft_count() const { return traffic_.size(); }
@@ -177,6 +182,7 @@ class Simulation final : public CommandHandler {
   CommandQueue queue_;
   std::vector<ScenarioEntry> timeline_;
   std::size_t timeline_next_ = 0;
+  bool scenario_lenient_ = false;  ///< a .scn loaded as BlueSky loads it (not --strict)
   std::string scenario_name_;
 
   WorkerPool pool_;

@@ -45,6 +45,10 @@ std::size_t apply_type_standins(perf::TypeCatalog& catalog,
                                 const std::vector<TypeStandIn>& standins) {
   std::size_t added = 0;
   for (const TypeStandIn& s : standins) {
+    if (s.type == kUnknownType) {
+      if (catalog.find(s.as) != nullptr) catalog.set_unknown_stand_in(s.as, s.reason);
+      continue;
+    }
     if (catalog.find(s.type) != nullptr || catalog.find(s.as) == nullptr) continue;
     catalog.add_synonym(s.type, catalog.find(s.as)->code);
     ++added;

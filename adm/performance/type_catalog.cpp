@@ -50,6 +50,17 @@ void TypeCatalog::add_synonym(std::string_view name, std::string_view code) {
   index_.emplace(key, target->second);
 }
 
+void TypeCatalog::set_unknown_stand_in(std::string_view code, std::string reason) {
+  const AircraftType* t = find(code);
+  if (!t) throw Error("unknown-type stand-in: no aircraft type '" + std::string(code) + "'");
+  unknown_code_ = t->code;
+  unknown_reason_ = std::move(reason);
+}
+
+const AircraftType* TypeCatalog::unknown_stand_in() const {
+  return unknown_code_.empty() ? nullptr : find(unknown_code_);
+}
+
 const AircraftType* TypeCatalog::find(std::string_view name) const {
   const auto it = index_.find(upper(name));
   return it == index_.end() ? nullptr : types_[it->second].get();

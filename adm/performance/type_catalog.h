@@ -33,6 +33,14 @@ class TypeCatalog {
   /// Shared ownership of a type, for holders that outlive the catalog; nullptr when unknown.
   std::shared_ptr<const AircraftType> find_shared(std::string_view name) const;
 
+  /// The type a designator the catalog does not know flies as (the `unknown` entry of
+  /// config/type_standins.yaml: BlueSky's rule), with the reason; find() never returns it.
+  /// Throws tgf::Error when `code` is unknown.
+  void set_unknown_stand_in(std::string_view code, std::string reason);
+  /// nullptr when unknown designators are refused (--unknown-type refuse, the default here).
+  const AircraftType* unknown_stand_in() const;
+  const std::string& unknown_stand_in_reason() const { return unknown_reason_; }
+
   /// The codes of the types (not the synonyms), sorted.
   std::vector<std::string> codes() const;
   /// Every key (codes and synonyms), sorted, each with the code of its type.
@@ -43,6 +51,7 @@ class TypeCatalog {
  private:
   std::vector<std::shared_ptr<const AircraftType>> types_;
   std::map<std::string, std::size_t, std::less<>> index_;  // upper-case key -> types_ index
+  std::string unknown_code_, unknown_reason_;
 };
 
 }  // namespace tgf::perf

@@ -1,5 +1,6 @@
 #include "server/commands/traffic_commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,7 @@
 #include "adm/performance/performance.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "adm/control/flap_schedule.h"
 #include "adm/control/terminal_constants.h"
 #include "adm/guidance/localizer.h"
 #include "adm/navigation/nav_database.h"
@@ -44,15 +46,32 @@ guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx)
 
 /// The type of a new flight, or nullptr with `error` set: the callsign must be free and the
 /// type known (both CRE forms).
+/// A designator the catalog lacks flies as the catalog's unknown-type stand-in when it has one
+/// (--unknown-type standin); `standin` then says so.
 const perf::AircraftType* new_flight_type(const std::string& callsign, const std::string& type,
-                                          const Traffic& traffic, Reply& error) {
+                                          const Traffic& traffic, Reply& error,
+                                          std::string& standin) {
   if (traffic.find(callsign)) {
     error = Reply::error(ErrorCode::duplicate, callsign + " is already flying");
     return nullptr;
   }
   const perf::AircraftType* t = traffic.types().find(type);
+  if (!t && (t = traffic.types().unknown_stand_in()) != nullptr) {
+    standin = "unknown type " + type + " flown as " + t->code + " (" +
+              traffic.types().unknown_stand_in_reason() + ")";
+    return t;
+  }
   if (!t) error = Reply::error(ErrorCode::unknown_type, "no aircraft type '" + type + "'");
   return t;
+}
+
+/// The success reply, with the stand-in warning when there is one.
+Reply created(std::string message, nlohmann::json data, const std::string& standin) {
+  if (!standin.empty()) {
+    message += "; " + standin;
+    data["warning"] = standin;
+  }
+  return Reply::success(std::move(message), std::move(data));
 }
 
 }  // namespace
@@ -61,7 +80,8 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   Traffic& traffic = ctx.traffic;
   const auto& env = ctx.airspace.env;
   Reply error;
-  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error);
+  std::string standin;
+  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error, standin);
   if (!type) return error;
   const double mass = type->m_ref_kg;
   const double ceiling = perf::max_altitude_m(*type, mass, env.dT_K);
@@ -96,16 +116,96 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   } catch (const Error& e) {
     return Reply::error(ErrorCode::rejected, e.what());
   }
-  return Reply::success(
+  return created(
       c.callsign + " created: " + type->code + " at " + fmt_alt(c.alt_m) + " " + fmt_speed(c.speed),
-      {{"callsign", c.callsign}, {"type", type->code}, {"entity", entity}});
+      {{"callsign", c.callsign}, {"type", type->code}, {"entity", entity}}, standin);
+}
+
+std::optional<CreateAircraft> resolved_create(const Command& cmd, const SimulationContext& ctx,
+                                              Reply& error) {
+  if (const auto* c = std::get_if<CreateAircraft>(&cmd)) return *c;
+  const auto* c = std::get_if<CreateAtPoint>(&cmd);
+  if (!c) {
+    error = Reply::error(ErrorCode::bad_arg, "not a CRE at a position");
+    return std::nullopt;
+  }
+  CreateAircraft out{c->callsign, c->type, 0.0, 0.0, c->hdg_rad.value_or(0.0), c->alt_m,
+                     c->speed};
+  // BlueSky's PosArg looks for an aircraft first, then the nav data.
+  if (const Flight* f = ctx.traffic.find(c->point)) {
+    out.lat_rad = f->aircraft.state().position.lat_rad;
+    out.lon_rad = f->aircraft.state().position.lon_rad;
+    return out;
+  }
+  const std::optional<nav::NamedPoint> p = ctx.airspace.navdb.point(c->point);
+  if (!p) {
+    error = Reply::error(ErrorCode::unknown_waypoint,
+                         "no fix, navaid, airport, runway or aircraft '" + c->point + "'");
+    return std::nullopt;
+  }
+  out.lat_rad = p->pos.lat_rad;
+  out.lon_rad = p->pos.lon_rad;
+  if (!c->hdg_rad && p->kind == nav::PointKind::runway_threshold) {
+    const auto slash = c->point.find('/');
+    if (const nav::Airport* a = ctx.airspace.navdb.airport(c->point.substr(0, slash)))
+      if (const nav::Runway* r = a->runway(c->point.substr(slash + 1)))
+        out.hdg_rad = r->true_course_rad;
+  }
+  return out;
+}
+
+Reply create_at_point(const CreateAtPoint& c, SimulationContext& ctx) {
+  Reply error;
+  const std::optional<CreateAircraft> at = resolved_create(Command{c}, ctx, error);
+  return at ? create(*at, ctx) : error;
+}
+
+std::optional<FlyableCreate> nearest_flyable(const CreateAircraft& c,
+                                             const SimulationContext& ctx) {
+  const perf::AircraftType* type = ctx.traffic.types().find(c.type);
+  if (!type) type = ctx.traffic.types().unknown_stand_in();
+  if (!type) return std::nullopt;
+  const double dT = ctx.airspace.env.dT_K;
+  const double mass = type->m_ref_kg;
+  FlyableCreate out{c, ""};
+  const double ceiling = perf::max_altitude_m(*type, mass, dT);
+  if (c.alt_m > ceiling) {
+    out.create.alt_m = ceiling;
+    out.why = fmt_alt(c.alt_m) + " is above the " + type->code + " ceiling of " +
+              fmt_alt(ceiling) + ": created at the ceiling";
+  }
+  const SpeedTarget& s = c.speed;
+  if (s.kind != SpeedTarget::Kind::schedule) {
+    const double h = out.create.alt_m;
+    const auto cond = atmosphere::conditions(h, dT);
+    const double cas = s.is_mach() ? atmosphere::mach_to_cas(s.value, cond)
+                       : s.kind == SpeedTarget::Kind::cas_mach
+                           ? std::min(s.value, atmosphere::mach_to_cas(s.pair_mach, cond))
+                           : s.value;
+    const double vmin = control::min_selectable_speed_cas_mps(*type, ctx.traffic.global(), mass,
+                                                              h, dT);
+    const double vmax = perf::max_speed_cas_mps(*type, h, dT);
+    const double held = std::clamp(cas, vmin, vmax);
+    if (held != cas) {
+      // The nearest speed inside, in the unit given: a Mach stays a Mach.
+      out.create.speed = s.is_mach() ? SpeedTarget::mach(atmosphere::cas_to_mach(held, cond))
+                                     : SpeedTarget::cas_mps(held);
+      out.why += std::string(out.why.empty() ? "" : "; ") + fmt_speed(s) + " is " +
+                 (cas < vmin ? "below V_min,LD " + fmt_kt(vmin) : "above V_MO/M_MO " + fmt_kt(vmax)) +
+                 " CAS of the " + type->code + " at " + fmt_alt(h) + ": created at " +
+                 fmt_speed(out.create.speed);
+    }
+  }
+  if (out.why.empty()) return std::nullopt;
+  return out;
 }
 
 Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
   Traffic& traffic = ctx.traffic;
   const auto& env = ctx.airspace.env;
   Reply error;
-  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error);
+  std::string standin;
+  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error, standin);
   if (!type) return error;
   const auto slash = c.runway.find('/');
   if (slash == std::string::npos)
@@ -142,10 +242,12 @@ Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
   std::snprintf(b, sizeof b, "%s created: %s on runway %s/%s at %.0f ft, course %03.0f, parked",
                 c.callsign.c_str(), type->code.c_str(), a->id.c_str(), r->id.c_str(),
                 m_to_ft(r->elev_m), rad_to_deg(r->true_course_rad));
-  return Reply::success(b, {{"callsign", c.callsign},
-                            {"type", type->code},
-                            {"entity", entity},
-                            {"runway", a->id + "/" + r->id}});
+  return created(b,
+                 {{"callsign", c.callsign},
+                  {"type", type->code},
+                  {"entity", entity},
+                  {"runway", a->id + "/" + r->id}},
+                 standin);
 }
 
 Reply takeoff(const TakeOff& c, SimulationContext& ctx) {

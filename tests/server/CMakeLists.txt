@@ -11,3 +11,13 @@ tgf_add_test_suite(tgf_server_fuzz_tests ${CMAKE_CURRENT_SOURCE_DIR}/fuzz tgf::s
 if(TARGET tgf_server_tests AND TARGET tgf-pilot)
   add_dependencies(tgf_server_tests tgf-pilot)
 endif()
+# tgf-scn-corpus on the BlueSky corpus written for tgf (tests/data/bluesky, its nav data in
+# BlueSky's formats; docs/bluesky.md): every file loads and every one flies 30 s.
+if(TARGET tgf-scn-corpus)
+  add_test(NAME scn_corpus_tool
+           COMMAND tgf-scn-corpus ${PROJECT_SOURCE_DIR}/tests/data/bluesky
+                   --navdata ${PROJECT_SOURCE_DIR}/tests/data/bluesky/navdata --fly 30 --list)
+  set_tests_properties(scn_corpus_tool PROPERTIES
+                       PASS_REGULAR_EXPRESSION "files=13 loaded=13 flying=13\n"
+                       FAIL_REGULAR_EXPRESSION "not flying" LABELS "tgf_server_tests")
+endif()

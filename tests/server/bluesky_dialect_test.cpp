@@ -15,7 +15,38 @@ DialectResult tr(std::string_view text) {
 TEST(BlueSkyDialect, NumbersWithExponentsInNumericArgumentsOnly) {
   const DialectResult r = tr("CRE 1E5X A320 5.2e1 4.76E0 9e1 1.0e4 2.5e2");
   ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_EQ(r.lines[0], "CRE 1E5X,A320,52,4.76,90,10000,250");  // the callsign stays
+  // The callsign keeps its 'E' (a name, not a number); its leading digit gets tgf's 'X'.
+  EXPECT_EQ(r.lines[0], "CRE X1E5X,A320,52,4.76,90,10000,250");
+}
+
+// BlueSky's CRE acid,type,pos,hdg,alt,spd with pos a name (argparser.py PosArg).
+TEST(BlueSkyDialect, CreAtNamedPositions) {
+  EXPECT_EQ(tr("CRE KL1 A320 ARTIP 280 FL100 250").lines.at(0), "CRE KL1,A320,ARTIP,FL100,250,280");
+  // '*' heading: left out, so the handler takes the runway's course (or 0).
+  EXPECT_EQ(tr("CRE KL1 A320 EHAM/RW18L * 2000 180").lines.at(0), "CRE KL1,A320,EHAM/18L,2000,180,");
+  // Airport and runway as two words, at 0 ft and 0 kt: tgf's runway form (parked).
+  const DialectResult parked = tr("Cre KL204,E190, EHEH, RWY03, *,  0, 0");
+  EXPECT_EQ(parked.lines.at(0), "CRE KL204,E190,EHEH/03");
+  EXPECT_FALSE(parked.notes.empty());
+  // '*' at a lat/lon is 0 (BlueSky's reference heading is unset there).
+  EXPECT_EQ(tr("CRE KL1 A320 52 4 * FL100 250").lines.at(0), "CRE KL1,A320,52,4,0,FL100,250");
+  // Speed 0 is 0 kt CAS in BlueSky (casormach: Mach only above 0.1): tgf's lowest CAS.
+  const DialectResult zero = tr("CRE KL1 A320 52 4 90 FL100 0");
+  EXPECT_EQ(zero.lines.at(0), "CRE KL1,A320,52,4,90,FL100,30");
+  EXPECT_EQ(tr("CRE KL1 A320 52 4 90 FL300 0.78").lines.at(0), "CRE KL1,A320,52,4,90,FL300,0.78");
+}
+
+TEST(BlueSkyDialect, CallsignsOutsideTgfsRuleAreMapped) {
+  EXPECT_EQ(bluesky_callsign("PH-OPN"), "PHOPN");
+  EXPECT_EQ(bluesky_callsign("1AB"), "X1AB");
+  EXPECT_EQ(bluesky_callsign("kl204"), "KL204");
+  const std::string a = bluesky_callsign("B738H18RARTIP"), b = bluesky_callsign("B738H18RRIVER");
+  EXPECT_EQ(a.size(), 8u);
+  EXPECT_EQ(a.substr(0, 5), "B738H");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(bluesky_callsign(a), a);  // a mapped name maps to itself
+  EXPECT_EQ(tr("HDG PH-OPN 90").lines.at(0), "HDG PHOPN,90");
+  EXPECT_EQ(tr("B738H18RARTIP ALT FL120").lines.at(0), "ALT " + a + ",FL120");
 }
 
 TEST(BlueSkyDialect, HeadingsWrapAndTrueSuffixIsDropped) {

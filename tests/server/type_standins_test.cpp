@@ -25,7 +25,12 @@ TEST(TypeStandIns, ShippedTableIsConsistentWithTheFleet) {
     EXPECT_GT(s.reason.size(), 10u) << s.type;
   }
   perf::TypeCatalog catalog(*fleet);
-  EXPECT_EQ(apply_type_standins(catalog, table), table.size());
+  EXPECT_EQ(apply_type_standins(catalog, table), table.size() - 1);  // all but the "*" entry
+  // Every other designator flies as BlueSky's default type, B744 (perfoap.py).
+  ASSERT_NE(catalog.unknown_stand_in(), nullptr);
+  EXPECT_EQ(catalog.unknown_stand_in()->code, "B744");
+  EXPECT_EQ(catalog.find("ZZ99"), nullptr);  // find() itself still says unknown
+  EXPECT_EQ(perf::TypeCatalog(*fleet).unknown_stand_in(), nullptr);  // refuse: no table
   ASSERT_NE(catalog.find("B747"), nullptr);
   EXPECT_EQ(catalog.find("B747")->code, "B744");
   EXPECT_EQ(catalog.find("md11")->code, "B77W");
