@@ -236,7 +236,11 @@ std::optional<DialectResult> translate_cre(std::vector<std::string> args,
   double v = 0.0;
   const bool on_ground = is_number(expand_exponent(alt), v) && v <= 0.0;
   const std::string acid = bluesky_callsign(args[0]);
-  const std::string type = upper(args[1]);
+  std::string type = upper(args[1]);
+  if (type == "*" || type.empty()) {  // traffic.py cre(): actype="B744" when not given
+    notes.push_back("type * is BlueSky's default type, B744");
+    type = "B744";
+  }
   DialectResult r;
   if (!latlon && pos.find('/') != std::string::npos && on_ground) {
     // On a runway at 0 ft: tgf's runway form, parked at the threshold on the runway course.
@@ -249,12 +253,21 @@ std::optional<DialectResult> translate_cre(std::vector<std::string> args,
     r.notes = std::move(notes);
     return r;
   }
-  // BlueSky's casormach: a value up to 0.1 is CAS, so 0 is 0 kt, below every type's minimum.
-  if (is_number(expand_exponent(spd), v) && v <= 0.1) {
+  // BlueSky's casormach: Mach only in (0.1, 2) (casmach_threshold 2.0), else CAS in kt; so 0
+  // or 20 are 0 or 20 kt, below every type's minimum and below the lowest CAS tgf reads.
+  if (is_number(expand_exponent(spd), v) && (v <= 0.1 || (v >= 2.0 && v < kLimits.min_cas_kt))) {
     notes.push_back(fmt::format("speed {} is {} kt CAS in BlueSky; read as {} kt, below every "
                                 "type's minimum (created at the nearest flyable speed)",
                                 spd, plain(v), plain(kLimits.min_cas_kt)));
     spd = plain(kLimits.min_cas_kt);
+  }
+  // Above the highest altitude tgf reads (BlueSky takes any number: 65616.8 ft is 20 km): the
+  // highest, then the type's ceiling (nearest flyable state).
+  if (is_number(expand_exponent(alt), v) && v > kLimits.max_alt_ft) {
+    notes.push_back(fmt::format("altitude {} ft is above the {} ft tgf reads; read as {} ft "
+                                "(created at the type's ceiling)",
+                                plain(v), plain(kLimits.max_alt_ft), plain(kLimits.max_alt_ft)));
+    alt = plain(kLimits.max_alt_ft);
   }
   if (latlon && hdg.empty()) hdg = "0";  // BlueSky's default: the unset reference heading
   if (hdg == "*") {

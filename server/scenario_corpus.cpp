@@ -69,7 +69,8 @@ CorpusFigures run_scenario_corpus(const fs::path& dir,
         }
       if (bad_cre > 0) {
         for (const std::string& w : script.warnings)
-          if (w.find(": CRE: ") != std::string::npos) {
+          if (w.find(": CRE: ") != std::string::npos &&
+              (w.find("BAD_ARG") != std::string::npos || w.find("ARG_COUNT") != std::string::npos)) {
             file.first_problem = w;
             break;
           }

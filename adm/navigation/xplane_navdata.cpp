@@ -102,7 +102,7 @@ TextNavCounts read_xplane_nav(std::string_view text, std::string_view source, Na
   each_line(text, [&](int n, std::string_view line) {
     if (line.empty() || line.front() == '#') return;
     const std::vector<std::string_view> f = split(line, ' ');
-    if (!is_digits(f[0])) return;
+    if (!is_digits(f[0]) || f[0].size() > 2) return;  // BlueSky's types are below 20
     const int type = std::stoi(std::string(f[0]));
     if (type != 2 && type != 3 && type != 12 && type != 13) return;  // BlueSky's four kinds
     const Where w{source, n};

@@ -34,6 +34,12 @@ TEST(BlueSkyDialect, CreAtNamedPositions) {
   const DialectResult zero = tr("CRE KL1 A320 52 4 90 FL100 0");
   EXPECT_EQ(zero.lines.at(0), "CRE KL1,A320,52,4,90,FL100,30");
   EXPECT_EQ(tr("CRE KL1 A320 52 4 90 FL300 0.78").lines.at(0), "CRE KL1,A320,52,4,90,FL300,0.78");
+  EXPECT_EQ(tr("CRE KL1 * 52 4 90 FL100 250").lines.at(0), "CRE KL1,B744,52,4,90,FL100,250");
+  // 20 is 20 kt CAS in BlueSky (Mach only below its threshold 2.0): tgf's lowest CAS too.
+  EXPECT_EQ(tr("CRE KL1 A320 52 4 90 FL100 20").lines.at(0), "CRE KL1,A320,52,4,90,FL100,30");
+  // 20 km (65616.8 ft) is above what tgf reads: its highest altitude, then the ceiling.
+  EXPECT_EQ(tr("CRE KL1 A320 52 4 90 65616.797900262463 250").lines.at(0),
+            "CRE KL1,A320,52,4,90,65000,250");
 }
 
 TEST(BlueSkyDialect, CallsignsOutsideTgfsRuleAreMapped) {
