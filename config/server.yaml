@@ -11,7 +11,7 @@ speed: 1
 # Lateness after which the schedule is re-anchored (reported as slip) [s]; [0.001, 3600]
 max_lag_s: 1
 fleet_dir: aircraft                # Open-fleet aircraft directory; --fleet
-# Nav data directory: fixes, VOR/DMEs, airports (config/navdata/README.md); --navdata
+# Nav data directory: fixes, VOR/DMEs, airports, in tgf's YAML and in BlueSky's nav.dat/fix.dat/airports.dat/apt.dat (config/navdata/README.md); --navdata
 navdata_dir: navdata
 # Waypoints DEFWPT (and a scenario's waypoints) may define; past it DEFWPT is refused; [0, 1000000]; --max-user-waypoints
 max_user_waypoints: 10000

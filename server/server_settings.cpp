@@ -107,7 +107,9 @@ const std::array kSettings = std::to_array<Setting>({
      .set = [](ServerConfig& c, const V& v) { c.fleet_dir = str(v); },
      .get = [](const ServerConfig& c) { return c.fleet_dir.string(); }},
     {.name = "navdata", .yaml = "navdata_dir", .flag = "--navdata", .value_name = "DIR",
-     .type = T::path, .help = "Nav data directory: fixes, VOR/DMEs, airports (config/navdata/README.md)",
+     .type = T::path,
+     .help = "Nav data directory: fixes, VOR/DMEs, airports, in tgf's YAML and in BlueSky's "
+             "nav.dat/fix.dat/airports.dat/apt.dat (config/navdata/README.md)",
      .shown_default = "config/navdata", .example = "navdata",
      .set = [](ServerConfig& c, const V& v) { c.sim.navdata_dir = str(v); },
      .get = [](const ServerConfig& c) { return c.sim.navdata_dir; }},
