@@ -5,8 +5,9 @@
 # own. Masses are maximum take-off masses from the manufacturers' published airport planning
 # documents (rounded).
 standins:
-  # Every other designator: BlueSky's own rule (bluesky/traffic/performance/openap/perfoap.py and
-  # legacy/perfbs.py fly an unknown type with B744 performance), with a warning at each CRE.
+  # Every other designator, in a BlueSky .scn loaded without --strict: BlueSky's own rule
+  # (bluesky/traffic/performance/openap/perfoap.py and legacy/perfbs.py fly an unknown type with
+  # B744 performance), with a warning at each CRE. The control socket and YAML still refuse it.
   - {type: "*", as: B744, reason: "any type without a model or stand-in: BlueSky's rule, B744 performance"}
   - {type: B747, as: B744, reason: "BlueSky's generic 747 name; the 747-400 is the family's most built series"}
   - {type: B74F, as: B744, reason: "747-400 freighter: the 747-400 airframe"}

@@ -474,11 +474,32 @@ void Simulation::check_replay_end() {
 
 Reply Simulation::apply_scenario_entry(const ScenarioEntry& e) {
   const Reply r = apply(e.command);
-  if (r.ok && r.data.is_object() && r.data.contains("warning"))
-    spdlog::warn("scenario {}{}", scenario_entry_where(scenario_name_, e),
-                 r.data["warning"].get<std::string>());
-  if (r.ok || !scenario_lenient_ || r.code != ErrorCode::rejected) return r;
+  if (r.ok || !scenario_lenient_) return r;
   const SimulationContext ctx = context();
+  if (r.code == ErrorCode::unknown_type) {
+    // BlueSky flies an unknown type with a stand-in model and says so (perfoap.py).
+    const perf::AircraftType* as = traffic_.types().unknown_stand_in();
+    std::optional<Command> retyped;
+    std::visit(
+        [&](const auto& c) {
+          using C = std::decay_t<decltype(c)>;
+          if constexpr (std::is_same_v<C, CreateAircraft> || std::is_same_v<C, CreateOnRunway> ||
+                        std::is_same_v<C, CreateAtPoint>) {
+            if (as == nullptr) return;
+            C copy = c;
+            copy.type = as->code;
+            retyped = Command{std::move(copy)};
+          }
+        },
+        e.command);
+    if (!retyped) return r;
+    spdlog::warn("scenario {}unknown type flown as {} ({})", scenario_entry_where(scenario_name_, e),
+                 as->code, traffic_.types().unknown_stand_in_reason());
+    ScenarioEntry again = e;
+    again.command = std::move(*retyped);
+    return apply_scenario_entry(again);  // now a known type: at most the envelope below
+  }
+  if (r.code != ErrorCode::rejected) return r;
   Reply unresolved;
   const std::optional<CreateAircraft> cre = commands::resolved_create(e.command, ctx, unresolved);
   if (!cre) return r;

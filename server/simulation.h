@@ -132,8 +132,10 @@ class Simulation final : public CommandHandler {
   Reply apply(const Command& command) override;
 
   /// A scenario line as the timeline applies it: applied; in a lenient scenario (the loaded
-  /// one's) a CRE outside its type's envelope is applied again at the nearest flyable state
-  /// (commands::nearest_flyable), with a warning; a reply's data "warning" is logged.
+  /// one's, a .scn without --strict) a CRE of an unknown type is applied again with the
+  /// catalog's unknown-type stand-in, and one outside its type's envelope at the nearest
+  /// flyable state (commands::nearest_flyable), each with a warning. The control socket and
+  /// YAML scenarios keep refusing both.
   Reply apply_scenario_entry(const ScenarioEntry& e);
 
   double sim_time_s() const { return run_.sim_time_s; }

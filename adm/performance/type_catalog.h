@@ -33,8 +33,9 @@ class TypeCatalog {
   /// Shared ownership of a type, for holders that outlive the catalog; nullptr when unknown.
   std::shared_ptr<const AircraftType> find_shared(std::string_view name) const;
 
-  /// The type a designator the catalog does not know flies as (the `unknown` entry of
-  /// config/type_standins.yaml: BlueSky's rule), with the reason; find() never returns it.
+  /// The type a designator the catalog does not know flies as in a BlueSky .scn (the "*"
+  /// entry of config/type_standins.yaml: BlueSky's rule), with the reason; find() never
+  /// returns it, so the control socket and YAML scenarios still refuse the designator.
   /// Throws tgf::Error when `code` is unknown.
   void set_unknown_stand_in(std::string_view code, std::string reason);
   /// nullptr when unknown designators are refused (--unknown-type refuse, the default here).

@@ -46,32 +46,15 @@ guidance::NavConfig nav_for(const std::string& callsign, SimulationContext& ctx)
 
 /// The type of a new flight, or nullptr with `error` set: the callsign must be free and the
 /// type known (both CRE forms).
-/// A designator the catalog lacks flies as the catalog's unknown-type stand-in when it has one
-/// (--unknown-type standin); `standin` then says so.
 const perf::AircraftType* new_flight_type(const std::string& callsign, const std::string& type,
-                                          const Traffic& traffic, Reply& error,
-                                          std::string& standin) {
+                                          const Traffic& traffic, Reply& error) {
   if (traffic.find(callsign)) {
     error = Reply::error(ErrorCode::duplicate, callsign + " is already flying");
     return nullptr;
   }
   const perf::AircraftType* t = traffic.types().find(type);
-  if (!t && (t = traffic.types().unknown_stand_in()) != nullptr) {
-    standin = "unknown type " + type + " flown as " + t->code + " (" +
-              traffic.types().unknown_stand_in_reason() + ")";
-    return t;
-  }
   if (!t) error = Reply::error(ErrorCode::unknown_type, "no aircraft type '" + type + "'");
   return t;
-}
-
-/// The success reply, with the stand-in warning when there is one.
-Reply created(std::string message, nlohmann::json data, const std::string& standin) {
-  if (!standin.empty()) {
-    message += "; " + standin;
-    data["warning"] = standin;
-  }
-  return Reply::success(std::move(message), std::move(data));
 }
 
 }  // namespace
@@ -80,8 +63,7 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   Traffic& traffic = ctx.traffic;
   const auto& env = ctx.airspace.env;
   Reply error;
-  std::string standin;
-  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error, standin);
+  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error);
   if (!type) return error;
   const double mass = type->m_ref_kg;
   const double ceiling = perf::max_altitude_m(*type, mass, env.dT_K);
@@ -116,9 +98,9 @@ Reply create(const CreateAircraft& c, SimulationContext& ctx) {
   } catch (const Error& e) {
     return Reply::error(ErrorCode::rejected, e.what());
   }
-  return created(
+  return Reply::success(
       c.callsign + " created: " + type->code + " at " + fmt_alt(c.alt_m) + " " + fmt_speed(c.speed),
-      {{"callsign", c.callsign}, {"type", type->code}, {"entity", entity}}, standin);
+      {{"callsign", c.callsign}, {"type", type->code}, {"entity", entity}});
 }
 
 std::optional<CreateAircraft> resolved_create(const Command& cmd, const SimulationContext& ctx,
@@ -163,7 +145,6 @@ Reply create_at_point(const CreateAtPoint& c, SimulationContext& ctx) {
 std::optional<FlyableCreate> nearest_flyable(const CreateAircraft& c,
                                              const SimulationContext& ctx) {
   const perf::AircraftType* type = ctx.traffic.types().find(c.type);
-  if (!type) type = ctx.traffic.types().unknown_stand_in();
   if (!type) return std::nullopt;
   const double dT = ctx.airspace.env.dT_K;
   const double mass = type->m_ref_kg;
@@ -204,8 +185,7 @@ Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
   Traffic& traffic = ctx.traffic;
   const auto& env = ctx.airspace.env;
   Reply error;
-  std::string standin;
-  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error, standin);
+  const perf::AircraftType* type = new_flight_type(c.callsign, c.type, traffic, error);
   if (!type) return error;
   const auto slash = c.runway.find('/');
   if (slash == std::string::npos)
@@ -242,12 +222,10 @@ Reply create_on_runway(const CreateOnRunway& c, SimulationContext& ctx) {
   std::snprintf(b, sizeof b, "%s created: %s on runway %s/%s at %.0f ft, course %03.0f, parked",
                 c.callsign.c_str(), type->code.c_str(), a->id.c_str(), r->id.c_str(),
                 m_to_ft(r->elev_m), rad_to_deg(r->true_course_rad));
-  return created(b,
-                 {{"callsign", c.callsign},
-                  {"type", type->code},
-                  {"entity", entity},
-                  {"runway", a->id + "/" + r->id}},
-                 standin);
+  return Reply::success(b, {{"callsign", c.callsign},
+                            {"type", type->code},
+                            {"entity", entity},
+                            {"runway", a->id + "/" + r->id}});
 }
 
 Reply takeoff(const TakeOff& c, SimulationContext& ctx) {

@@ -293,9 +293,10 @@ TEST(Lifecycle, AircraftAboveItsCeilingInScenarioIsAStartUpError) {
   expect_startup_error(args, dir, {"too-high", ":1", "REJECTED", "ceiling"});
 }
 
-// Without --strict a .scn loads as BlueSky loads it: the refused CRE is a warning naming the
-// line and the limit, the rest of the script runs, and a HOLD in a fast-time run without a
-// control socket ends the run with a message instead of waiting forever.
+// Without --strict a .scn loads as BlueSky loads it: the CRE above the ceiling is created at
+// the nearest flyable state with a warning naming the line and the limit, the rest of the
+// script runs, and a HOLD in a fast-time run without a control socket ends the run with a
+// message instead of waiting forever.
 TEST(Lifecycle, ScnLoadsAsBlueSkyDoesWithoutStrict) {
   TempDir dir;
   const auto scn = dir.write("lenient.scn",
@@ -307,8 +308,8 @@ TEST(Lifecycle, ScnLoadsAsBlueSkyDoesWithoutStrict) {
   const auto r = run_server(args, dir);
   ASSERT_TRUE(r.status && r.status->exited) << r.output;
   EXPECT_EQ(r.status->code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("lenient.scn:1: CRE: REJECTED"));
-  EXPECT_THAT(r.output, HasSubstr("ceiling"));
+  EXPECT_THAT(r.output, HasSubstr("lenient.scn:1: CRE: 30000 ft is above the C172 ceiling"));
+  EXPECT_THAT(r.output, HasSubstr("created at the ceiling"));
   EXPECT_THAT(r.output, HasSubstr("nothing can resume it"));
   EXPECT_THAT(r.output, HasSubstr("stopped at t=10.0s"));
 }

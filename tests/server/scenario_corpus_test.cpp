@@ -164,6 +164,9 @@ TEST(ScenarioCorpus, OutOfEnvelopeCreAtTheNearestFlyableState) {
 TEST(ScenarioCorpus, UnknownTypeFliesAsTheStandIn) {
   const auto sim = simulate("unknown_type.scn");
   EXPECT_EQ(pos(*sim, "KL401")["type"], "B744");
+  // The control socket (and a YAML scenario) keeps refusing the designator.
+  auto cre = parse_command("CRE KL402 ZZ99 52 4 90 FL200 250");
+  EXPECT_EQ(sim->apply(std::get<Command>(cre)).code, ErrorCode::unknown_type);
 }
 
 double heading_of(test::ContextParts& p, std::string_view callsign) {
