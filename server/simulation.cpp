@@ -10,6 +10,7 @@
 #include "server/command_parser.h"
 #include "server/command_spec.h"
 #include "server/command_text.h"
+#include "server/commands/traffic_commands.h"
 #include "server/commands/vertical_report.h"
 #include "server/server_settings.h"
 #include "server/state_digest.h"
@@ -115,11 +116,12 @@ void Simulation::load(const Scenario& scenario) {
   // A replay takes every command from its journal, the t = 0 lines included.
   timeline_ = replay_ ? std::vector<ScenarioEntry>{} : scenario.entries;
   timeline_next_ = 0;
+  scenario_lenient_ = scenario.lenient;
   source_ = "scenario";
   // Entries at t = 0 run now, so a scenario that cannot start fails at load with its line.
   while (timeline_next_ < timeline_.size() && timeline_[timeline_next_].time_s <= 0.0) {
     const auto& e = timeline_[timeline_next_++];
-    const Reply r = apply(e.command);
+    const Reply r = apply_scenario_entry(e);
     if (r.ok) continue;
     const std::string what = scenario_entry_where(scenario_name_, e) +
                              std::string(to_string(r.code)) + " " + r.message;
@@ -135,7 +137,7 @@ void Simulation::apply_due_scenario_commands() {
   while (timeline_next_ < timeline_.size() &&
          timeline_[timeline_next_].time_s <= run_.sim_time_s + 1e-9) {
     const auto& e = timeline_[timeline_next_++];
-    const Reply r = apply(e.command);
+    const Reply r = apply_scenario_entry(e);
     if (!r.ok)
       spdlog::warn("scenario {}at t={:.2f}s: {} {}", scenario_entry_where(scenario_name_, e),
                    run_.sim_time_s, to_string(r.code), r.message);
@@ -470,6 +472,46 @@ void Simulation::check_replay_end() {
     spdlog::info("replay: tick {} state_digest={} as in {}", ticks_, digest_hex(final_digest_),
                  name);
   }
+}
+
+Reply Simulation::apply_scenario_entry(const ScenarioEntry& e) {
+  const Reply r = apply(e.command);
+  if (r.ok || !scenario_lenient_) return r;
+  const SimulationContext ctx = context();
+  if (r.code == ErrorCode::unknown_type) {
+    // BlueSky flies an unknown type with a stand-in model and says so (perfoap.py).
+    const perf::AircraftType* as = traffic_.types().unknown_stand_in();
+    std::optional<Command> retyped;
+    std::visit(
+        [&](const auto& c) {
+          using C = std::decay_t<decltype(c)>;
+          if constexpr (std::is_same_v<C, CreateAircraft> || std::is_same_v<C, CreateOnRunway> ||
+                        std::is_same_v<C, CreateAtPoint>) {
+            if (as == nullptr) return;
+            C copy = c;
+            copy.type = as->code;
+            retyped = Command{std::move(copy)};
+          }
+        },
+        e.command);
+    if (!retyped) return r;
+    spdlog::warn("scenario {}unknown type flown as {} ({})", scenario_entry_where(scenario_name_, e),
+                 as->code, traffic_.types().unknown_stand_in_reason());
+    ScenarioEntry again = e;
+    again.command = std::move(*retyped);
+    return apply_scenario_entry(again);  // now a known type: at most the envelope below
+  }
+  if (r.code != ErrorCode::rejected) return r;
+  Reply unresolved;
+  const std::optional<CreateAircraft> cre = commands::resolved_create(e.command, ctx, unresolved);
+  if (!cre) return r;
+  const std::optional<commands::FlyableCreate> fit = commands::nearest_flyable(*cre, ctx);
+  if (!fit) return r;
+  const Reply again = apply(Command{fit->create});
+  if (again.ok)
+    spdlog::warn("scenario {}{} (BlueSky creates it outside the envelope; tgf cannot fly it "
+                 "there)", scenario_entry_where(scenario_name_, e), fit->why);
+  return again.ok ? again : r;
 }
 
 Reply Simulation::apply(const Command& command) {

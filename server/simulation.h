@@ -134,6 +134,13 @@ class Simulation final : public CommandHandler {
   /// is answered NOT_ALLOWED (a control session answers those itself).
   Reply apply(const Command& command) override;
 
+  /// A scenario line as the timeline applies it: applied; in a lenient scenario (the loaded
+  /// one's, a .scn without --strict) a CRE of an unknown type is applied again with the
+  /// catalog's unknown-type stand-in, and one outside its type's envelope at the nearest
+  /// flyable state (commands::nearest_flyable), each with a warning. The control socket and
+  /// YAML scenarios keep refusing both.
+  Reply apply_scenario_entry(const ScenarioEntry& e);
+
   double sim_time_s() const { return run_.sim_time_s; }
   bool paused() const { return run_.stopped(); }
   std::size_t aircraft_count() const { return traffic_.size(); }
@@ -180,6 +187,7 @@ class Simulation final : public CommandHandler {
   CommandQueue queue_;
   std::vector<ScenarioEntry> timeline_;
   std::size_t timeline_next_ = 0;
+  bool scenario_lenient_ = false;  ///< a .scn loaded as BlueSky loads it (not --strict)
   std::string scenario_name_;
 
   WorkerPool pool_;
