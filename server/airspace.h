@@ -4,6 +4,7 @@
 /// the navigation-error choices of the scenario. Changed only between ticks (load, commands).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "adm/dynamics/wind_field.h"
 #include "adm/navigation/magnetic.h"
 #include "adm/navigation/nav_database.h"
+#include "server/deletion_area.h"
 #include "server/scenario.h"
 
 namespace tgf::server {
@@ -30,6 +32,9 @@ struct Airspace {
   std::vector<dynamics::WindLayer> wind_layers;  ///< the layers `wind` was built from
   dynamics::Environment env;                     ///< ISA offset; points at `wind`
   nav::NavDatabase navdb;
+  /// AREA: the deletion area (deletion_area.h) and whether it is on (AREA OFF keeps it for ON).
+  std::optional<DeletionArea> deletion_area;
+  bool deletion_area_on = false;
   NavChoice nav;
   std::map<std::string, NavChoice> nav_overrides;
   bool speed_limit_250kt = true;             ///< the scenario's rule for new flights' schedules

@@ -337,6 +337,10 @@ std::string_view to_string(ArgType type) {
       return "spd";
     case ArgType::route_token:
       return "wpt";
+    case ArgType::on_off:
+      return "ON|OFF";
+    case ArgType::distance:
+      return "dist_nm";
   }
   return "?";
 }
@@ -439,6 +443,22 @@ bool parse_argument(ArgType type, std::string_view text, ArgValue& out, std::str
         return false;
       }
       out = v;
+      return true;
+    case ArgType::on_off: {
+      if (const auto sw = from_string<Switch>(upper(text))) {
+        out = *sw;
+        return true;
+      }
+      why = quoted(text) + " is not a switch (" + kSwitchNames.allowed() + ")";
+      return false;
+    }
+    case ArgType::distance:
+      if (!number_in(text, 0.0, kLimits.max_distance_nm, "nm", v, why)) return false;
+      if (v <= 0.0) {
+        why = quoted(text) + " is not a distance (more than 0 nm)";
+        return false;
+      }
+      out = units::nm_to_m(v);
       return true;
     case ArgType::format: {
       if (const auto format = from_string<ReplyFormat>(upper(text))) {

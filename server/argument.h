@@ -57,6 +57,8 @@ enum class ArgType {
   alt_restriction,  ///< crossing altitude: 5000, A5000/5000+, B5000/5000-, FL100/FL140 (10.3)
   speed_command,    ///< SPD: a speed, a CAS/Mach pair 280/M.78, or SCHED (the type's schedule)
   route_token,      ///< a ROUTE token: fix[/alt[/alt]][/spd]{:option} (route_text.h grammar)
+  on_off,           ///< ON/OFF (also TRUE/FALSE, 1/0: BlueSky's onoff) -> Switch
+  distance,         ///< nm -> [m] (> 0)
 };
 
 /// '*' in a wind altitude: the wind applies at every altitude.
@@ -66,7 +68,8 @@ struct AllAltitudes {
 
 /// A parsed argument. monostate: an optional argument that was omitted.
 using ArgValue = std::variant<std::monostate, std::string, double, SpeedTarget, TurnDirection,
-                              std::uint16_t, ReplyFormat, AllAltitudes, AltitudeRestrictionArg>;
+                              std::uint16_t, ReplyFormat, AllAltitudes, AltitudeRestrictionArg,
+                              Switch>;
 
 /// Plausibility limits of the parsers, in the units the user types. [PROPOSED] engineering
 /// choices (the seed has no command language); the type's envelope is the handler's check.
@@ -85,6 +88,7 @@ struct ArgLimits {
   double max_vs_fpm = 10000.0;  ///< above any civil climb or descent rate
   double min_climb_fpm = 1.0;   ///< smallest climb or descent rate (ALT's vs_fpm)
   double max_wind_kt = 300.0;   ///< above the strongest jet streams (~250 kt)
+  double max_distance_nm = 10800.0;  ///< half the Earth's circumference
   double min_rate = kMinPace;   ///< slow-time multiple (RATE; the same as --speed)
   double max_rate = kMaxPace;   ///< fast-time multiple
 };

@@ -64,6 +64,14 @@ inline constexpr EnumNames<ReplyFormat, 2> kReplyFormatNames{
     {{{ReplyFormat::text, "TEXT"}, {ReplyFormat::json, "JSON"}}}};
 constexpr const auto& enum_names(ReplyFormat) { return kReplyFormatNames; }
 
+/// ON/OFF of a BlueSky FMS switch (LNAV, VNAV, AREA OFF); BlueSky's onoff argument also takes
+/// TRUE/FALSE and 1/0.
+enum class Switch : std::uint8_t { on, off };
+inline constexpr EnumNames<Switch, 6> kSwitchNames{{{{Switch::on, "ON"}, {Switch::off, "OFF"},
+                                                    {Switch::on, "TRUE"}, {Switch::off, "FALSE"},
+                                                    {Switch::on, "1"}, {Switch::off, "0"}}}};
+constexpr const auto& enum_names(Switch) { return kSwitchNames; }
+
 // --- traffic ---------------------------------------------------------------------------------
 /// CRE: create an aircraft.
 struct CreateAircraft {
@@ -188,6 +196,65 @@ struct HoldAtFix {
   std::optional<std::string> leg;     ///< minutes ("1.5") or a distance ("5NM"); none: ICAO time
 };
 
+// --- flight management (BlueSky's FMS verbs) -------------------------------------------------
+/// DEST: the destination, an airport (flown to one of its ILS runways and landed) or a waypoint
+/// (appended to the route); the only waypoint of a route is flown to at once (LNAV and VNAV on).
+struct SetDestination {
+  std::string callsign, destination;
+};
+/// ORIG: the origin airport or waypoint (recorded; reported by POS).
+struct SetOrigin {
+  std::string callsign, origin;
+};
+/// LNAV: lateral navigation on the route (on: capture it; off: hold the present heading);
+/// without a switch the state is reported.
+struct SetLnav {
+  std::string callsign;
+  std::optional<Switch> state;
+};
+/// VNAV: the route's crossing altitudes and speeds flown (on) or not (off); without a switch
+/// the state is reported.
+struct SetVnav {
+  std::string callsign;
+  std::optional<Switch> state;
+};
+/// AREA lat lon lat lon [top] [bottom]: the deletion area, a lat/lon box (BlueSky's area
+/// plugin): an aircraft that was inside and leaves it is deleted as DEL deletes it.
+struct SetAreaBox {
+  double lat1_rad = 0.0, lon1_rad = 0.0, lat2_rad = 0.0, lon2_rad = 0.0;
+  std::optional<double> top_m, bottom_m;
+};
+/// AREA lat lon radius: a circular deletion area (BlueSky's CIRCLE shape made the AREA).
+struct SetAreaCircle {
+  double lat_rad = 0.0, lon_rad = 0.0, radius_m = 0.0;
+};
+/// ATALT / ATSPD / ATDIST: BlueSky's conditional commands (bluesky/traffic/conditional.py):
+/// `command` (a command line in BlueSky's form, its words as given) runs once, when the
+/// aircraft's altitude, calibrated airspeed (or Mach) or distance to a point crosses the value.
+struct AtAltitude {
+  std::string callsign;
+  double alt_m = 0.0;
+  std::vector<std::string> command;
+};
+struct AtSpeed {
+  std::string callsign;
+  SpeedTarget speed;
+  std::vector<std::string> command;
+};
+struct AtDistance {
+  std::string callsign;
+  double lat_rad = 0.0, lon_rad = 0.0, dist_m = 0.0;
+  std::vector<std::string> command;
+};
+/// RESET: BlueSky's reset as far as traffic goes: every aircraft deleted (deactivated PDUs), the
+/// wind calm, no deletion area; the clock runs on. In a .scn the script's later lines are
+/// dropped too (scenario_script.h).
+struct ResetSimulation {};
+/// AREA OFF: no deletion area.
+struct SwitchArea {
+  Switch state = Switch::off;
+};
+
 // --- environment and simulation control ------------------------------------------------------
 /// WIND: define wind at a point, at one altitude or at all altitudes.
 struct SetWind {
@@ -230,7 +297,9 @@ using Command =
                  CreateOnRunway, TakeOff, SetVerticalSpeed, SetSquawk, Ident, DefineWaypoint,
                  AddWaypoint, AssignRoute, DirectTo, CrossFix, CaptureRoute, InterceptRoute,
                  FlyIls, GoAround, HoldAtFix, SetWind, Pause, Resume, SetRate,
-                 ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit>;
+                 ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit, SetDestination,
+                 SetOrigin, SetLnav, SetVnav, SetAreaBox, SetAreaCircle, SwitchArea,
+                 ResetSimulation, AtAltitude, AtSpeed, AtDistance>;
 
 /// True for the commands a control session answers itself (HELP, FORMAT, AUTH, QUIT: scope
 /// session in the command table, command_spec.cpp); they never reach the simulation and are

@@ -10,7 +10,11 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "server/commands/area_commands.h"
 #include "server/commands/autopilot_commands.h"
+#include "server/commands/conditional_commands.h"
+#include "server/commands/fms_commands.h"
+#include "server/commands/reset_command.h"
 #include "server/commands/route_commands.h"
 #include "server/commands/session_commands.h"
 #include "server/commands/sim_control_commands.h"
@@ -79,6 +83,7 @@ consteval bool yields(ArgType type) {
     case ArgType::wind_direction:
     case ArgType::wind_speed:
     case ArgType::rate:
+    case ArgType::distance:
       return std::is_same_v<V, double>;
     case ArgType::speed:
     case ArgType::speed_command:
@@ -91,6 +96,8 @@ consteval bool yields(ArgType type) {
       return std::is_same_v<V, std::uint16_t>;
     case ArgType::format:
       return std::is_same_v<V, ReplyFormat>;
+    case ArgType::on_off:
+      return std::is_same_v<V, Switch>;
   }
   return false;
 }
@@ -256,6 +263,33 @@ constexpr std::array kTable = {
     .verb = "LIST", .group = "Traffic",
     .help = "List the callsigns of every aircraft.",
     .example = "LIST"}),
+  declare<&commands::set_area_box>({
+    .verb = "AREA", .group = "Traffic",
+    .args = {arg<&SetAreaBox::lat1_rad>("lat1", A::latitude),
+             arg<&SetAreaBox::lon1_rad>("lon1", A::longitude),
+             arg<&SetAreaBox::lat2_rad>("lat2", A::latitude),
+             arg<&SetAreaBox::lon2_rad>("lon2", A::longitude),
+             arg<&SetAreaBox::top_m>("top", A::altitude, kOptional),
+             arg<&SetAreaBox::bottom_m>("bottom", A::altitude, kOptional)},
+    .help = "Deletion area (BlueSky's AREA): a box between two corners, optionally between a "
+            "bottom and a top altitude. An aircraft that was inside at one check (once a "
+            "simulated second) and is outside at the next is deleted as DEL deletes it; one "
+            "outside when the area is set is left alone. Replaces the previous area.",
+    .example = "AREA 52 4 53 6 FL300"}),
+  // The second and third forms of AREA (told apart by their argument counts).
+  declare<&commands::set_area_circle>({
+    .verb = "AREA", .group = "Traffic",
+    .args = {arg<&SetAreaCircle::lat_rad>("lat", A::latitude),
+             arg<&SetAreaCircle::lon_rad>("lon", A::longitude),
+             arg<&SetAreaCircle::radius_m>("radius_nm", A::distance)},
+    .help = "Deletion area as a circle (BlueSky's CIRCLE shape made the AREA); otherwise as the "
+            "box.",
+    .example = "AREA 52.3 4.76 50"}),
+  declare<&commands::switch_area>({
+    .verb = "AREA", .group = "Traffic",
+    .args = {arg<&SwitchArea::state>("ON|OFF", A::on_off)},
+    .help = "Deletion area off, or on again (the last one given).",
+    .example = "AREA OFF"}),
   // --- autopilot -----------------------------------------------------------------------------
   declare<&commands::heading>({
     .verb = "HDG", .aliases = {"HEADING", "TURN"}, .group = "Autopilot",
@@ -398,6 +432,73 @@ constexpr std::array kTable = {
             "SPY,,L. HOLD without arguments is refused here (PAUSE freezes the simulation); in a "
             ".scn file a bare HOLD is BlueSky's pause.",
     .example = "HOLD KLM123 SPY 270 L 1.5"}),
+  // --- flight management: BlueSky's FMS verbs (fms_commands.h, docs/bluesky.md) --------------
+  declare<&commands::set_destination>({
+    .verb = "DEST", .group = "Route",
+    .args = {arg<&SetDestination::callsign>("callsign", A::callsign),
+             arg<&SetDestination::destination>("airport|airport/rwy|wpt", A::waypoint)},
+    .help = "Destination (BlueSky's DEST). An airport of the nav data: the route is extended by "
+            "a final approach fix 10 nm out on the extended centre line of one of its ILS "
+            "runways (the one with the most headwind; in calm air the one most in line with the "
+            "arrival), crossed at the glide-slope altitude, and the threshold on the localizer; "
+            "on the localizer leg the aircraft is cleared for the ILS, lands and leaves the "
+            "traffic at the end of its roll. AIRPORT/RWY names the runway. A waypoint (or an "
+            "airport without an ILS runway) is appended to the route. When it is the route's "
+            "only waypoint it is flown to at once (LNAV and VNAV on); a flight on its route goes "
+            "on to the fix it flew to.",
+    .example = "DEST KLM123 TOPPA"}),
+  declare<&commands::set_origin>({
+    .verb = "ORIG", .group = "Route",
+    .args = {arg<&SetOrigin::callsign>("callsign", A::callsign),
+             arg<&SetOrigin::origin>("airport|wpt", A::waypoint)},
+    .help = "Origin airport or waypoint (BlueSky's ORIG): recorded and reported by POS; the "
+            "route and the flight are unchanged.",
+    .example = "ORIG KLM123 SPY"}),
+  declare<&commands::set_lnav>({
+    .verb = "LNAV", .group = "Route",
+    .args = {arg<&SetLnav::callsign>("callsign", A::callsign),
+             arg<&SetLnav::state>("ON|OFF", A::on_off, kOptional)},
+    .help = "Lateral navigation on the route (BlueSky's LNAV). ON: capture the route (CAPTURE; "
+            "DIRECT to a one-waypoint route); refused without a route ahead. OFF: hold the "
+            "present heading (the route is kept). Without a switch: report it.",
+    .example = "LNAV KLM123 ON"}),
+  declare<&commands::set_vnav>({
+    .verb = "VNAV", .group = "Route",
+    .args = {arg<&SetVnav::callsign>("callsign", A::callsign),
+             arg<&SetVnav::state>("ON|OFF", A::on_off, kOptional)},
+    .help = "Vertical navigation (BlueSky's VNAV). ON: fly the route's crossing altitudes and "
+            "speeds again (refused unless LNAV is on with a route). OFF: as after ALT and SPD, "
+            "they are not flown; the aircraft keeps its selected altitude and speed. Without a "
+            "switch: report it.",
+    .example = "VNAV KLM123 OFF"}),
+  declare<&commands::at_altitude>({
+    .verb = "ATALT", .group = "Route",
+    .args = {arg<&AtAltitude::callsign>("callsign", A::callsign),
+             arg<&AtAltitude::alt_m>("alt", A::altitude),
+             arg<&AtAltitude::command>("command", A::token, kRepeats)},
+    .help = "Conditional command (BlueSky's ATALT): run the command once when the aircraft's "
+            "altitude reaches (crosses) alt. The command is checked now; BlueSky's "
+            "aircraft-first order is read (KLM123 SPD 250). Dropped when the aircraft is.",
+    .example = "ATALT KLM123 FL200 SPD KLM123 250"}),
+  declare<&commands::at_speed>({
+    .verb = "ATSPD", .group = "Route",
+    .args = {arg<&AtSpeed::callsign>("callsign", A::callsign),
+             arg<&AtSpeed::speed>("spd", A::speed),
+             arg<&AtSpeed::command>("command", A::token, kRepeats)},
+    .help = "Conditional command (BlueSky's ATSPD): run the command once when the aircraft's "
+            "CAS (or Mach, for a Mach) reaches spd.",
+    .example = "ATSPD KLM123 250 ALT KLM123 FL100"}),
+  declare<&commands::at_distance>({
+    .verb = "ATDIST", .group = "Route",
+    .args = {arg<&AtDistance::callsign>("callsign", A::callsign),
+             arg<&AtDistance::lat_rad>("lat", A::latitude),
+             arg<&AtDistance::lon_rad>("lon", A::longitude),
+             arg<&AtDistance::dist_m>("dist_nm", A::distance),
+             arg<&AtDistance::command>("command", A::token, kRepeats)},
+    .help = "Conditional command (BlueSky's ATDIST): run the command once when the aircraft's "
+            "distance to the point crosses dist_nm (BlueSky takes a position name too; tgf a "
+            "lat lon).",
+    .example = "ATDIST KLM123 52.3 4.76 10 SPD KLM123 220"}),
   // --- environment ---------------------------------------------------------------------------
   declare<&commands::wind>({
     .verb = "WIND", .group = "Environment",
@@ -420,10 +521,16 @@ constexpr std::array kTable = {
     .help = "Run (or resume) the simulation.",
     .example = "OP"}),
   declare<&commands::rate>({
-    .verb = "RATE", .aliases = {"DTMULT"}, .group = "Simulation",
+    .verb = "RATE", .aliases = {"DTMULT", "RTF"}, .group = "Simulation",
     .args = {arg<&SetRate::factor>("x", A::rate)},
     .help = "Run at x times real time (0.01 to 1000; 1 is real time).",
     .example = "RATE 2"}),
+  declare<&commands::reset_simulation>({
+    .verb = "RESET", .group = "Simulation",
+    .help = "Delete every aircraft (each gets its final deactivated PDU), make the wind calm and "
+            "switch the deletion area off (BlueSky's RESET; tgf's clock runs on). In a .scn file "
+            "the script's later lines are dropped as well, and IC file is RESET then the file.",
+    .example = "RESET"}),
   declare<&commands::status>({
     .verb = "STATUS", .group = "Simulation",
     .help = "Report simulation time, rate, run state, aircraft count and tick statistics, "

@@ -122,6 +122,12 @@ std::string format_argument(ArgType type, const ArgValue& value) {
       if (!f) return {};
       return std::string(kReplyFormatNames.name(*f));
     }
+    case ArgType::on_off: {
+      const Switch* sw = as<Switch>(value);
+      return sw ? std::string(kSwitchNames.name(*sw)) : std::string{};
+    }
+    case ArgType::distance:
+      return real(value, units::m_to_nm, 6);
   }
   return {};
 }

@@ -8,11 +8,13 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "adm/aircraft.h"
 #include "adm/guidance/route_guidance.h"
 #include "adm/guidance/vertical/vertical_guidance.h"
 #include "dis/entity_updater.h"
+#include "server/pending_condition.h"
 
 namespace tgf::server {
 
@@ -59,6 +61,15 @@ struct Flight {
   double ident_until_s = -1.0;  ///< simulation time at which the IDENT (SPI) pulse ends
   std::uint64_t non_finite_steps = 0;
   std::string runway;  ///< "KJFK/22R" for an aircraft created on a runway, else empty
+  /// ORIG and DEST as given (BlueSky's FMS bookkeeping; POS reports them).
+  std::string origin, destination;
+  /// DEST to an airport: the ILS clearance is given when the route's localizer leg becomes
+  /// active (Simulation::engage_destination_approaches, between ticks).
+  bool approach_on_final = false;
+  /// ATALT/ATSPD/ATDIST conditions pending on this aircraft (conditional_commands.h).
+  std::vector<PendingCondition> conditions;
+  /// Inside the deletion area at its last check (AREA: leaving it deletes the aircraft).
+  bool inside_area = false;
   /// A heading commanded before the aircraft was airborne (HDG while parked or climbing out).
   std::optional<control::LateralCommand> heading_after_takeoff;
 };

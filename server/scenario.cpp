@@ -183,7 +183,39 @@ Scenario load_scenario_file(const std::filesystem::path& path, bool strict) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return std::tolower(ch); });
   if (ext == ".scn") {
-    auto script = load_scenario(text, source, ScenarioOptions{.lenient = !strict});
+    ScenarioOptions options{.lenient = !strict};
+    // PCALL and IC name files as BlueSky does, relative to its scenario folder: tgf looks beside
+    // the loaded file and then in its parent folders (a file in scenario/EHAM/ calling
+    // EHAM/SID18LBERGI finds scenario/EHAM/SID18LBERGI.scn).
+    const std::filesystem::path base = path.parent_path();
+    options.read_file = [base](std::string_view name,
+                               std::string_view) -> std::optional<ScenarioFile> {
+      std::filesystem::path p{std::string(name)};
+      if (!p.has_extension()) p += ".scn";
+      std::vector<std::filesystem::path> candidates;
+      if (p.is_absolute()) {
+        candidates.push_back(p);
+      } else {
+        std::filesystem::path dir = base.empty() ? std::filesystem::path(".") : base;
+        for (int up = 0; up < 4; ++up) {  // [PROPOSED] the corpus nests folders 3 deep
+          candidates.push_back(dir / p);
+          if (!dir.has_parent_path() || dir.parent_path() == dir) break;
+          dir = dir.parent_path();
+        }
+      }
+      for (const auto& c : candidates) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(c, ec)) continue;
+        try {
+          return ScenarioFile{read_input_file(c.string(), "scenario file"),
+                              c.filename().string()};
+        } catch (const Error&) {
+          return std::nullopt;
+        }
+      }
+      return std::nullopt;
+    };
+    auto script = load_scenario(text, source, options);
     Scenario s;
     s.name = path.stem().string();
     s.entries = std::move(script.entries);

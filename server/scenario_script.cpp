@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/excerpt.h"
 #include "server/bluesky_dialect.h"
+#include "server/bluesky_script_verbs.h"
 #include "server/command_parser.h"
 #include "server/reply.h"
 
@@ -117,106 +118,211 @@ std::vector<SourceLine> logical_lines(std::string_view text) {
 
 }  // namespace
 
+namespace {
+
+// [PROPOSED] PCALL/IC nesting: BlueSky has no limit (a file calling itself recurses until
+// Python's stack overflows); 16 levels are far more than any scenario uses.
+constexpr int kMaxCallDepth = 16;
+
+// Reads one file's lines into the script; PCALL and IC read other files through it.
+class Reader {
+ public:
+  Reader(const ScenarioOptions& options, ScenarioScript& script)
+      : options_(options), script_(script) {}
+
+  // `offset`: added to the file's times; `not_before`: earlier times run then (PCALL's
+  // merge); `args`: %0.. substitutions.
+  void read(std::string_view text, std::string_view source, double offset, double not_before,
+            const std::vector<std::string>& args, int depth) {
+    const std::vector<SourceLine> lines = logical_lines(text);
+    lines_read_ += lines.size();
+    const int generation = generation_;
+    for (const SourceLine& src : lines) {
+      if (generation != generation_) return;  // an IC or RESET dropped the rest
+      const int line_no = src.line_no;
+      const std::string_view line = trim(src.text);
+      const std::size_t gt = line.find('>');
+      if (gt == std::string_view::npos) {
+        report(source, line_no, "bad-line", "-", "expected HH:MM:SS.ss>COMMAND", true);
+        continue;
+      }
+      double t = 0.0;
+      if (!parse_scenario_time(line.substr(0, gt), t)) {
+        report(source, line_no, "bad-line", "-",
+               fmt::format("bad time '{}' (expected HH:MM:SS or HH:MM:SS.ss)", line.substr(0, gt)),
+               true);
+        continue;
+      }
+      t = std::max(t + offset, not_before);
+      const std::string rest_text =
+          args.empty() ? std::string(line.substr(gt + 1)) : substitute_parameters(line.substr(gt + 1), args);
+      std::string_view rest = rest_text;
+      while (generation == generation_) {
+        const std::size_t semi = rest.find(';');
+        const std::string_view one = trim(rest.substr(0, semi));
+        rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
+        if (!one.empty()) command(one, t, source, line_no, depth);
+        if (semi == std::string_view::npos) break;
+      }
+    }
+  }
+
+  std::size_t lines_read() const { return lines_read_; }
+  int run() const { return run_; }
+
+ private:
+  void report(std::string_view source, int line_no, std::string_view kind, std::string_view verb,
+              std::string_view message, bool error) {
+    if (!kind.empty()) ++script_.skipped[std::string(kind)][std::string(verb)];
+    const std::string m = fmt::format("{}:{}: {}", source, line_no, message);
+    if (error && !options_.lenient) {
+      script_.errors.push_back(m);
+    } else {
+      script_.warnings.push_back(m);
+    }
+  }
+
+  // Drops what the script would run after t (BlueSky's reset clears its stack).
+  void drop_after(double t) {
+    ++generation_;
+    std::erase_if(script_.entries, [t](const ScenarioEntry& e) { return e.time_s > t + 1e-9; });
+  }
+
+  // Reads a called or loaded file; false (reported) when it cannot.
+  bool call(const ScriptVerb& v, double t, double not_before, std::string_view source,
+            int line_no, int depth) {
+    if (depth >= kMaxCallDepth) {
+      report(source, line_no, "bad-argument", v.verb,
+             fmt::format("{}: calls nested deeper than {} files", v.verb, kMaxCallDepth), true);
+      return false;
+    }
+    std::optional<ScenarioFile> file;
+    std::vector<std::string> args = v.args;
+    if (options_.read_file) file = options_.read_file(v.file, source);
+    if (!file && options_.read_file && !args.empty()) {
+      // BlueSky's procedure call "CALL KL204 myproc" means "CALL myproc KL204".
+      file = options_.read_file(args.front(), source);
+      if (file) args.front() = v.file;
+    }
+    if (!file) {
+      report(source, line_no, "bad-argument", v.verb,
+             fmt::format("{}: no scenario file '{}'", v.verb, v.file), true);
+      return false;
+    }
+    read(file->text, file->source, t, not_before, args, depth + 1);
+    return true;
+  }
+
+  void command(std::string_view one, double t, std::string_view source, int line_no, int depth) {
+    if (quit_s_ && t > *quit_s_) return;  // after QUIT: never run in BlueSky either
+    const ScriptVerb sv = parse_script_verb(one);
+    if (sv.kind != ScriptVerb::Kind::none) {
+      if (!sv.error.empty()) {
+        report(source, line_no, "bad-argument", sv.verb, fmt::format("{}: {}", sv.verb, sv.error),
+               true);
+        return;
+      }
+      switch (sv.kind) {
+        case ScriptVerb::Kind::schedule:
+          command(sv.command, std::max(sv.time_s, t), source, line_no, depth);
+          return;
+        case ScriptVerb::Kind::delay:
+          command(sv.command, t + sv.time_s, source, line_no, depth);
+          return;
+        case ScriptVerb::Kind::pcall:
+          call(sv, sv.absolute ? 0.0 : t, t, source, line_no, depth);
+          return;
+        case ScriptVerb::Kind::ic:
+        case ScriptVerb::Kind::reset:
+          drop_after(t);
+          script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, sv.verb});
+          ++run_;
+          if (sv.kind == ScriptVerb::Kind::ic) call(sv, t, t, source, line_no, depth);
+          return;
+        case ScriptVerb::Kind::none:
+          break;
+      }
+    }
+    remember_shape(one, shapes_);  // BOX, CIRCLE: display verbs, but AREA may name them
+    std::string shape_note;
+    const std::string area = area_of_shape(one, shapes_, shape_note);
+    if (!shape_note.empty())
+      script_.warnings.push_back(fmt::format("{}:{}: AREA: {}", source, line_no, shape_note));
+    DialectResult d = translate_bluesky(area, waypoint_counter_);
+    if (d.quit) {
+      quit_s_ = t;
+      script_.warnings.push_back(fmt::format(
+          "{}:{}: {}: the script ends here (later lines are not run); the run itself ends "
+          "at --duration", source, line_no, d.verb));
+    } else if (d.skip == SkipKind::unknown) {
+      const std::string verb = d.verb.empty() ? excerpt(one.substr(0, 32)) : d.verb;
+      if (options_.skip_unknown_verbs || options_.lenient) {
+        ++script_.skipped["unknown"][verb];
+        script_.warnings.push_back(fmt::format(
+            "{}:{}: skipped: UNKNOWN_VERB no command '{}' (HELP lists them)", source, line_no,
+            verb));
+      } else {
+        report(source, line_no, "unknown", verb,
+               fmt::format("UNKNOWN_VERB no command '{}' (HELP lists them)", verb), true);
+      }
+    } else if (d.skip != SkipKind::none) {
+      const std::string_view why = d.skip == SkipKind::display ? "only changes BlueSky's display"
+                                   : d.skip == SkipKind::conflict_resolution
+                                       ? "conflict resolution is not a traffic generator's job"
+                                       : "changes traffic in BlueSky; not mapped onto tgf yet";
+      ++script_.skipped[std::string(to_string(d.skip))][d.verb];
+      const std::string m = fmt::format("{}:{}: skipped {} ({}): {}", source, line_no, d.verb,
+                                        to_string(d.skip), why);
+      if (d.skip == SkipKind::traffic && !options_.lenient && !options_.skip_unknown_verbs) {
+        script_.errors.push_back(m);
+      } else {
+        script_.warnings.push_back(m);
+      }
+    } else {
+      for (const std::string& n : d.notes)
+        script_.warnings.push_back(fmt::format("{}:{}: {}: {}", source, line_no, d.verb, n));
+      for (const std::string& tl : d.lines) {
+        ParseResult parsed = parse_command(tl);
+        if (auto* err = std::get_if<ParseError>(&parsed)) {
+          report(source, line_no, "bad-argument", d.verb,
+                 fmt::format("{}: {} {}", d.verb, to_string(err->code), err->message), true);
+          continue;
+        }
+        Command& cmd = std::get<Command>(parsed);
+        if (is_session_command(cmd)) {
+          report(source, line_no, "session", d.verb,
+                 "NOT_ALLOWED session commands (HELP, FORMAT, AUTH) have no place in a "
+                 "scenario",
+                 true);
+          continue;
+        }
+        script_.entries.push_back({t, std::move(cmd), line_no, 0, d.verb});
+        ++run_;
+      }
+    }
+  }
+
+  const ScenarioOptions& options_;
+  ScenarioScript& script_;
+  int run_ = 0, waypoint_counter_ = 0, generation_ = 0;
+  std::size_t lines_read_ = 0;
+  std::optional<double> quit_s_;
+  ShapeBook shapes_;
+};
+
+}  // namespace
+
 ScenarioScript parse_scenario(std::string_view text, std::string_view source,
                               const ScenarioOptions& options) {
   ScenarioScript script;
-  const std::vector<SourceLine> lines = logical_lines(text);
-  auto& skipped = script.skipped;
-  int run = 0, waypoint_counter = 0;
-  std::optional<double> quit_s;
-  for (const SourceLine& src : lines) {
-    const int line_no = src.line_no;
-    const std::string_view line = trim(src.text);
-    auto report = [&](std::string_view kind, std::string_view verb, std::string_view message,
-                      bool error) {
-      if (!kind.empty()) ++skipped[std::string(kind)][std::string(verb)];
-      const std::string m = fmt::format("{}:{}: {}", source, line_no, message);
-      if (error && !options.lenient) {
-        script.errors.push_back(m);
-      } else {
-        script.warnings.push_back(m);
-      }
-    };
-    const std::size_t gt = line.find('>');
-    if (gt == std::string_view::npos) {
-      report("bad-line", "-", "expected HH:MM:SS.ss>COMMAND", true);
-      continue;
-    }
-    double t = 0.0;
-    if (!parse_scenario_time(line.substr(0, gt), t)) {
-      report("bad-line", "-",
-             fmt::format("bad time '{}' (expected HH:MM:SS or HH:MM:SS.ss)", line.substr(0, gt)),
-             true);
-      continue;
-    }
-    if (quit_s && t > *quit_s) continue;  // after QUIT: never run in BlueSky either
-    std::string_view rest = line.substr(gt + 1);
-    while (true) {
-      const std::size_t semi = rest.find(';');
-      const std::string_view one = trim(rest.substr(0, semi));
-      rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
-      if (!one.empty()) {
-        DialectResult d = translate_bluesky(one, waypoint_counter);
-        if (d.quit) {
-          quit_s = t;
-          script.warnings.push_back(fmt::format(
-              "{}:{}: {}: the script ends here (later lines are not run); the run itself ends "
-              "at --duration", source, line_no, d.verb));
-        } else if (d.skip == SkipKind::unknown) {
-          const std::string verb = d.verb.empty() ? excerpt(one.substr(0, 32)) : d.verb;
-          if (options.skip_unknown_verbs || options.lenient) {
-            ++skipped["unknown"][verb];
-            script.warnings.push_back(fmt::format(
-                "{}:{}: skipped: UNKNOWN_VERB no command '{}' (HELP lists them)", source, line_no,
-                verb));
-          } else {
-            report("unknown", verb,
-                   fmt::format("UNKNOWN_VERB no command '{}' (HELP lists them)", verb), true);
-          }
-        } else if (d.skip != SkipKind::none) {
-          const std::string_view why = d.skip == SkipKind::display ? "only changes BlueSky's display"
-                                       : d.skip == SkipKind::conflict_resolution
-                                           ? "conflict resolution is not a traffic generator's job"
-                                           : "changes traffic in BlueSky; not mapped onto tgf yet";
-          ++skipped[std::string(to_string(d.skip))][d.verb];
-          const std::string m = fmt::format("{}:{}: skipped {} ({}): {}", source, line_no, d.verb,
-                                            to_string(d.skip), why);
-          if (d.skip == SkipKind::traffic && !options.lenient && !options.skip_unknown_verbs) {
-            script.errors.push_back(m);
-          } else {
-            script.warnings.push_back(m);
-          }
-        } else {
-          for (const std::string& n : d.notes)
-            script.warnings.push_back(fmt::format("{}:{}: {}: {}", source, line_no, d.verb, n));
-          for (const std::string& tl : d.lines) {
-            ParseResult parsed = parse_command(tl);
-            if (auto* err = std::get_if<ParseError>(&parsed)) {
-              report("bad-argument", d.verb,
-                     fmt::format("{}: {} {}", d.verb, to_string(err->code), err->message), true);
-              continue;
-            }
-            Command& cmd = std::get<Command>(parsed);
-            if (is_session_command(cmd)) {
-              report("session", d.verb,
-                     "NOT_ALLOWED session commands (HELP, FORMAT, AUTH) have no place in a "
-                     "scenario",
-                     true);
-              continue;
-            }
-            script.entries.push_back({t, std::move(cmd), line_no, 0, d.verb});
-            ++run;
-          }
-        }
-      }
-      if (semi == std::string_view::npos) break;
-    }
-  }
+  Reader reader(options, script);
+  reader.read(text, source, 0.0, 0.0, {}, 0);
+  const auto& skipped = script.skipped;
   std::stable_sort(
       script.entries.begin(), script.entries.end(),
       [](const ScenarioEntry& a, const ScenarioEntry& b) { return a.time_s < b.time_s; });
   std::string summary =
-      fmt::format("{}: {} lines read, {} commands run", source, lines.size(), run);
+      fmt::format("{}: {} lines read, {} commands run", source, reader.lines_read(), reader.run());
   if (!skipped.empty()) {
     summary += ", skipped:";
     bool first_kind = true;

@@ -10,11 +10,15 @@
 /// commands (HELP, FORMAT, AUTH, QUIT) are refused. Entries are sorted by time; lines with the
 /// same time keep their file order. Every error names the source and the line:
 ///   "arrivals.scn:12: BAD_ARG lat: '91' is out of range [-90, 90] degrees. Usage: CRE ..."
+/// BlueSky's script verbs SCHEDULE, DELAY, PCALL/CALL (with %0..%9), IC and RESET are carried
+/// out while reading (bluesky_script_verbs.h); the called files come from options.read_file.
 /// With skip_unknown_verbs, lines whose verb tgf lacks (BlueSky's PAN, ZOOM, ASAS...) become
 /// warnings instead, so BlueSky scenarios load. No I/O: the caller reads the file.
 /// Tested in tests/server/scenario_script_test.cpp.
 
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,11 +39,21 @@ struct ScenarioEntry {
 /// from, as errors and warnings about it begin.
 std::string scenario_entry_where(std::string_view source, const ScenarioEntry& e);
 
+/// A scenario file another one calls (PCALL) or loads (IC): its text and the name messages give.
+struct ScenarioFile {
+  std::string text;
+  std::string source;
+};
+
 struct ScenarioOptions {
   bool skip_unknown_verbs = false;  ///< unknown verbs become warnings rather than errors
   /// BlueSky's loading: every line tgf cannot honour (bad argument, unknown verb, verb not
   /// mapped) is a warning and the load goes on. tgf-server uses it unless --strict.
   bool lenient = false;
+  /// Reads the file a PCALL/CALL or IC names (`name` as written, `from` the calling file's
+  /// source); nullopt when there is none. Unset: such lines are warned bad lines.
+  std::function<std::optional<ScenarioFile>(std::string_view name, std::string_view from)>
+      read_file = nullptr;
 };
 
 struct ScenarioScript {

@@ -10,6 +10,9 @@
 #include "server/command_parser.h"
 #include "server/command_spec.h"
 #include "server/command_text.h"
+#include "server/commands/area_commands.h"
+#include "server/commands/conditional_commands.h"
+#include "server/commands/fms_commands.h"
 #include "server/commands/vertical_report.h"
 #include "server/server_settings.h"
 #include "server/state_digest.h"
@@ -289,6 +292,7 @@ void Simulation::tick() {
     if (next_trace_s_ <= run_.sim_time_s) next_trace_s_ = run_.sim_time_s + config_.trace_interval_s;
   }
   remove_landed();
+  fms_between_ticks();
   report_output_errors(now);
   ++ticks_;
 }
@@ -314,6 +318,31 @@ void Simulation::remove_landed() {
     const std::string callsign = f.callsign;
     traffic_.remove(callsign);
   }
+}
+
+void Simulation::fms_between_ticks() {
+  SimulationContext ctx = context();
+  commands::engage_destination_approaches(ctx);
+  // ATALT/ATSPD/ATDIST: collected first (a DEL among them changes the traffic), then run
+  // through their handlers, not apply(): a replay repeats the condition, not the journal.
+  due_conditions_.clear();
+  commands::collect_due_conditions(ctx, due_conditions_);
+  for (const commands::DueCommand& d : due_conditions_) {
+    const Reply r = spec_of(d.command).simulation(d.command, ctx);
+    if (r.ok)
+      spdlog::info("t={:.1f}s {} condition reached: {}: {}", run_.sim_time_s, d.callsign, d.text,
+                   r.message);
+    else
+      spdlog::warn("t={:.1f}s {} condition reached: {}: {} {}", run_.sim_time_s, d.callsign,
+                   d.text, to_string(r.code), r.message);
+  }
+  // BlueSky's deletion area is checked once a simulated second (deletion_area.h).
+  if (!airspace_.deletion_area_on || run_.sim_time_s + 1e-9 < next_area_check_s_) return;
+  next_area_check_s_ = run_.sim_time_s + kDeletionAreaInterval_s;
+  const std::size_t before = traffic_.size();
+  if (commands::delete_area_leavers(ctx) > 0)
+    spdlog::info("t={:.1f}s deletion area: {} aircraft left it and were deleted",
+                 run_.sim_time_s, before - traffic_.size());
 }
 
 void Simulation::report_new_misses() {

@@ -37,6 +37,7 @@
 #include "server/command_handler.h"
 #include "server/command_queue.h"
 #include "server/commands/command_context.h"
+#include "server/commands/conditional_commands.h"
 #include "server/dis_output.h"
 #include "server/exercise_control_listener.h"
 #include "server/flight.h"
@@ -165,6 +166,10 @@ class Simulation final : public CommandHandler {
   void step_and_encode(std::size_t begin, std::size_t end, unsigned worker);
   /// Removes the aircraft whose landing roll is over (Aircraft::rollout_finished).
   void remove_landed();
+  /// Between ticks: DEST approaches cleared on their final, the deletion area's check (AREA).
+  void fms_between_ticks();
+  double next_area_check_s_ = 0.0;
+  std::vector<commands::DueCommand> due_conditions_;  ///< reused between ticks
   void poll_exercise_control();
   void periodic_outputs(Clock::time_point now);
   /// Counts the trace's and the recording's write errors into run_ and logs them (rate-limited).

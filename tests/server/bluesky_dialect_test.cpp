@@ -59,9 +59,10 @@ TEST(BlueSkyDialect, WindLayersAndEmptyAltitude) {
 }
 
 TEST(BlueSkyDialect, CallsignFirstSwapSparesBlueSkyVerbs) {
-  const DialectResult a = tr("KL204 DEST EHAM");
-  EXPECT_EQ(a.verb, "DEST");
+  const DialectResult a = tr("KL204 SWTOC ON");
+  EXPECT_EQ(a.verb, "SWTOC");
   EXPECT_EQ(a.skip, SkipKind::traffic);
+  EXPECT_EQ(tr("KL204 DEST EHAM").lines.at(0), "DEST KL204,EHAM");  // a tgf verb now
   const DialectResult b = tr("RMETHH SPD");
   EXPECT_EQ(b.verb, "RMETHH");
   EXPECT_EQ(b.skip, SkipKind::conflict_resolution);

@@ -120,7 +120,7 @@ TEST(ScenarioScript, BlueSkyLineGrammar) {
 TEST(ScenarioScript, LenientLoadWarnsAndGoesOn) {
   constexpr std::string_view kText =
       "00:00:00>CRE KLM1 A320 52 4 90 FL100 250\n"
-      "00:00:00>KLM1 DEST EHAM\n"
+      "00:00:00>KLM1 SWTOC ON\n"
       "00:00:00>HDG KLM1 abc\n"
       "00:00:00>RMETHH SPD\n"
       "00:00:05>KLM1 ALT FL150\n";
@@ -128,16 +128,16 @@ TEST(ScenarioScript, LenientLoadWarnsAndGoesOn) {
   EXPECT_TRUE(lenient.errors.empty());
   ASSERT_EQ(lenient.entries.size(), 2u);
   ASSERT_EQ(lenient.warnings.size(), 3u);
-  EXPECT_EQ(lenient.warnings[0].rfind("l.scn:2: skipped DEST (traffic-not-mapped)", 0), 0u)
+  EXPECT_EQ(lenient.warnings[0].rfind("l.scn:2: skipped SWTOC (traffic-not-mapped)", 0), 0u)
       << lenient.warnings[0];
   EXPECT_EQ(lenient.warnings[1].rfind("l.scn:3: HDG: BAD_ARG hdg:", 0), 0u) << lenient.warnings[1];
   EXPECT_EQ(lenient.warnings[2].rfind("l.scn:4: skipped RMETHH (conflict-resolution)", 0), 0u)
       << lenient.warnings[2];
   EXPECT_EQ(lenient.summary,
             "l.scn: 5 lines read, 2 commands run, skipped: bad-argument 1 (HDG 1); "
-            "conflict-resolution 1 (RMETHH 1); traffic-not-mapped 1 (DEST 1)");
+            "conflict-resolution 1 (RMETHH 1); traffic-not-mapped 1 (SWTOC 1)");
   const ScenarioScript strict = parse_scenario(kText, "l.scn");
-  EXPECT_EQ(strict.errors.size(), 2u);  // DEST and the bad heading
+  EXPECT_EQ(strict.errors.size(), 2u);  // SWTOC and the bad heading
 }
 
 }  // namespace

@@ -1,0 +1,108 @@
+#include "server/commands/conditional_commands.h"
+
+#include <string>
+
+#include "adm/dynamics/derived_state.h"
+#include "server/bluesky_dialect.h"
+#include "server/command_parser.h"
+#include "server/command_spec.h"
+
+namespace tgf::server::commands {
+
+namespace {
+
+double actual(const PendingCondition& c, const Flight& f, const SimulationContext& ctx) {
+  const auto& x = f.aircraft.state();
+  switch (c.kind) {
+    case PendingCondition::Kind::altitude:
+      return x.position.h_m;
+    case PendingCondition::Kind::cas:
+    case PendingCondition::Kind::mach: {
+      const auto d = dynamics::derive(f.aircraft.model().type(), ctx.airspace.env,
+                                      f.aircraft.last_controls(), x);
+      return c.kind == PendingCondition::Kind::cas ? d.cas_mps : d.mach;
+    }
+    case PendingCondition::Kind::distance:
+      return nav::geodesic_inverse({x.position.lat_rad, x.position.lon_rad}, c.point).s_m;
+  }
+  return 0.0;
+}
+
+// Parses the conditional's command as a .scn line would be (the BlueSky dialect, then the
+// parser); the condition added to the flight, or the error reply (nothing changed).
+Reply add(const std::string& callsign, PendingCondition cond, const std::vector<std::string>& words,
+          SimulationContext& ctx, const char* verb) {
+  Reply error;
+  Flight* f = find_flight(ctx, callsign, error);
+  if (!f) return error;
+  std::string text;
+  for (const auto& w : words) text += (text.empty() ? "" : " ") + w;
+  if (text.empty()) return Reply::error(ErrorCode::bad_arg, std::string(verb) + ": no command");
+  int counter = 0;
+  const DialectResult d = translate_bluesky(text, counter);
+  if (d.skip != SkipKind::none || d.quit || d.lines.size() != 1)
+    return Reply::error(ErrorCode::bad_arg,
+                        std::string(verb) + ": '" + text + "' is not one command tgf runs");
+  ParseResult parsed = parse_command(d.lines.front());
+  if (const auto* e = std::get_if<ParseError>(&parsed))
+    return Reply::error(e->code, std::string(verb) + ": " + e->message);
+  Command& cmd = std::get<Command>(parsed);
+  if (is_session_command(cmd))
+    return Reply::error(ErrorCode::not_allowed,
+                        std::string(verb) + ": session commands cannot be conditional");
+  cond.command = std::move(cmd);
+  cond.text = d.lines.front();
+  cond.last_difference = cond.target - actual(cond, *f, ctx);
+  f->conditions.push_back(std::move(cond));
+  return Reply::success(callsign + " " + verb + ": " + f->conditions.back().text + " when reached");
+}
+
+}  // namespace
+
+Reply at_altitude(const AtAltitude& c, SimulationContext& ctx) {
+  PendingCondition p;
+  p.kind = PendingCondition::Kind::altitude;
+  p.target = c.alt_m;
+  return add(c.callsign, std::move(p), c.command, ctx, "ATALT");
+}
+
+Reply at_speed(const AtSpeed& c, SimulationContext& ctx) {
+  PendingCondition p;
+  if (c.speed.kind == SpeedTarget::Kind::mach) {
+    p.kind = PendingCondition::Kind::mach;
+  } else if (c.speed.kind == SpeedTarget::Kind::cas) {
+    p.kind = PendingCondition::Kind::cas;
+  } else {
+    return Reply::error(ErrorCode::bad_arg, "ATSPD: a speed in kt CAS or a Mach number");
+  }
+  p.target = c.speed.value;
+  return add(c.callsign, std::move(p), c.command, ctx, "ATSPD");
+}
+
+Reply at_distance(const AtDistance& c, SimulationContext& ctx) {
+  PendingCondition p;
+  p.kind = PendingCondition::Kind::distance;
+  p.target = c.dist_m;
+  p.point = {c.lat_rad, c.lon_rad};
+  return add(c.callsign, std::move(p), c.command, ctx, "ATDIST");
+}
+
+void collect_due_conditions(SimulationContext& ctx, std::vector<DueCommand>& due) {
+  for (std::size_t i = 0; i < ctx.traffic.size(); ++i) {
+    Flight& f = ctx.traffic[i];
+    auto& list = f.conditions;
+    for (std::size_t k = 0; k < list.size();) {
+      PendingCondition& c = list[k];
+      const double diff = c.target - actual(c, f, ctx);
+      if (diff * c.last_difference > 0.0) {  // the same side as before: not yet
+        c.last_difference = diff;
+        ++k;
+        continue;
+      }
+      due.push_back({f.callsign, std::move(c.text), std::move(c.command)});
+      list.erase(list.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+  }
+}
+
+}  // namespace tgf::server::commands

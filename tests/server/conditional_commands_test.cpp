@@ -1,0 +1,106 @@
+// ATALT, ATSPD, ATDIST (BlueSky's conditional commands, bluesky/traffic/conditional.py: the
+// command runs once, when the value is crossed) through the real Simulation, and in a .scn.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "server/command_parser.h"
+#include "server/scenario.h"
+#include "server/simulation.h"
+#include "tests/server/flight_support.h"
+
+namespace tgf::server {
+namespace {
+
+using units::ft_to_m;
+using units::m_to_ft;
+
+Command parsed(std::string_view line) {
+  ParseResult r = parse_command(line);
+  if (const auto* e = std::get_if<ParseError>(&r)) ADD_FAILURE() << line << ": " << e->message;
+  return std::get<Command>(r);
+}
+
+class ConditionalCommands : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SimulationConfig c;
+    c.as_fast_as_possible = true;
+    c.threads = 1;
+    c.dis_enabled = false;
+    c.stats_interval_s = 0.0;
+    sim = std::make_unique<Simulation>(c, test::shipped_fleet(), perf::GlobalParams{});
+  }
+  Reply run(std::string_view line) { return sim->apply(parsed(line)); }
+  const Flight* flight(const std::string& cs) const {
+    for (const auto& f : sim->flights())
+      if (f->callsign == cs) return f.get();
+    return nullptr;
+  }
+  std::unique_ptr<Simulation> sim;
+};
+
+// Climbing from 8,000 to FL150: the SPD runs when it passes 10,000 ft, not before, once.
+TEST_F(ConditionalCommands, AtaltRunsTheCommandWhenTheAltitudeIsCrossed) {
+  ASSERT_TRUE(run("CRE KL1 A320 52 4 90 8000 250").ok);
+  ASSERT_TRUE(run("ALT KL1 FL150").ok);
+  const Reply r = run("ATALT KL1 10000 KL1 SPD 300");  // BlueSky's aircraft-first command
+  ASSERT_TRUE(r.ok) << r.message;
+  const Flight* f = flight("KL1");
+  ASSERT_EQ(f->conditions.size(), 1u);
+  bool fired_below = false;
+  double h_at_fire = -1;
+  for (int i = 0; i < 3000 && h_at_fire < 0; ++i) {
+    sim->tick();
+    const bool fired = f->conditions.empty();
+    if (fired && f->aircraft.state().position.h_m < ft_to_m(10000) - 1.0) fired_below = true;
+    if (fired) h_at_fire = f->aircraft.state().position.h_m;
+  }
+  EXPECT_FALSE(fired_below);
+  EXPECT_NEAR(m_to_ft(h_at_fire), 10000.0, 50.0);  // within a tick's climb
+  EXPECT_NEAR(units::mps_to_kt(f->aircraft.targets().speed.cas_mps), 300.0, 1e-6);
+}
+
+// ATDIST: a DEL when 5 nm from a point ahead (flying east at ~290 kt TAS: ~4.8 nm/min).
+TEST_F(ConditionalCommands, AtdistDeletesTheAircraftAtTheDistance) {
+  ASSERT_TRUE(run("CRE KL2 A320 52 4 90 FL100 250").ok);
+  ASSERT_TRUE(run("ATDIST KL2 52 4.5 5 DEL KL2").ok);  // 0.5 deg east: 18.5 nm
+  for (int i = 0; i < 600; ++i) sim->tick();  // 60 s: 4.8 nm flown, 13.7 to go
+  EXPECT_NE(flight("KL2"), nullptr);
+  for (int i = 0; i < 1800 && flight("KL2"); ++i) sim->tick();
+  EXPECT_EQ(flight("KL2"), nullptr);
+  EXPECT_GT(sim->sim_time_s(), 150.0);  // 13.5 nm at 4.8 nm/min: ~170 s
+  EXPECT_LT(sim->sim_time_s(), 190.0);
+}
+
+// ATSPD on a deceleration; refusals change nothing; a condition leaves with its aircraft.
+TEST_F(ConditionalCommands, AtspdAndRefusals) {
+  ASSERT_TRUE(run("CRE KL3 A320 52 4 90 FL100 280").ok);
+  EXPECT_EQ(run("ATSPD NOPE 250 ALT NOPE FL80").code, ErrorCode::unknown_callsign);
+  EXPECT_EQ(run("ATSPD KL3 250 FLY KL3 AWAY").code, ErrorCode::bad_arg);
+  EXPECT_EQ(run("ATSPD KL3 250 HELP").code, ErrorCode::not_allowed);
+  EXPECT_TRUE(flight("KL3")->conditions.empty());
+  ASSERT_TRUE(run("SPD KL3 230").ok);
+  ASSERT_TRUE(run("ATSPD KL3 250 ALT KL3 FL80").ok);
+  const Flight* f = flight("KL3");
+  for (int i = 0; i < 3000 && !f->conditions.empty(); ++i) sim->tick();
+  EXPECT_TRUE(f->conditions.empty());
+  EXPECT_NEAR(m_to_ft(f->aircraft.targets().h_m), 8000.0, 1.0);
+  ASSERT_TRUE(run("ATALT KL3 5000 DEL KL3").ok);
+  ASSERT_TRUE(run("DEL KL3").ok);  // gone, and its condition with it
+  for (int i = 0; i < 10; ++i) sim->tick();
+}
+
+TEST_F(ConditionalCommands, InAScnFile) {
+  const Scenario s = load_scenario_file(TGF_SOURCE_DIR "/tests/data/bluesky_verbs/atalt.scn");
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+  sim->load(s);
+  const Flight* f = flight("KL204");
+  ASSERT_NE(f, nullptr);
+  for (int i = 0; i < 3000 && !f->conditions.empty(); ++i) sim->tick();
+  ASSERT_TRUE(f->conditions.empty());
+  EXPECT_NEAR(units::mps_to_kt(f->aircraft.targets().speed.cas_mps), 300.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace tgf::server
