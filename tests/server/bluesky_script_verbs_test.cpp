@@ -53,7 +53,8 @@ TEST(BlueSkyScriptVerbs, ParsesTimesAsTxt2tim) {
   EXPECT_DOUBLE_EQ(t, 3610.0);
   EXPECT_FALSE(parse_bluesky_time("abc", t));
   EXPECT_FALSE(parse_bluesky_time("-5", t));
-  EXPECT_EQ(substitute_parameters("CRE %0 %1 %10", {"KL1", "B744"}), "CRE KL1 B744 KL10");
+  // As BlueSky's merge: %1 is replaced inside %10 too (str.replace in order).
+  EXPECT_EQ(substitute_parameters("CRE %0 %1 %10", {"KL1", "B744"}), "CRE KL1 B744 B7440");
 }
 
 TEST(BlueSkyScriptVerbs, ScheduleAndDelayPlaceTheCommandInTime) {

@@ -102,7 +102,10 @@ TEST(JournalReplay, EveryJournaledExampleReplaysToTheSameStateBitForBit) {
     EXPECT_EQ(digest_hex(state_digest(replay->flights())), digest_hex(digest));
     EXPECT_FALSE(replay->replay_diverged());
     EXPECT_EQ(replay->aircraft_count(),
-              spec.verb == "DEL" ? 1u : spec.verb == "TAKEOFF" ? 3u : 2u);
+              spec.verb == "RESET" ? 0u
+              : spec.verb == "DEL" ? 1u
+              : spec.verb == "TAKEOFF" ? 3u
+                                       : 2u);
     ++replayed;
   }
   EXPECT_GE(replayed, 21);
