@@ -13,6 +13,8 @@ using units::deg_to_rad;
 using units::wrap_2pi;
 using units::wrap_pi;
 constexpr double kPi = std::numbers::pi;
+// A turn whose target lies up to this much behind the heading has passed it (not a new turn).
+constexpr double kPassedTurn_rad = 0.5;
 
 const char* to_string(HoldPhase p) {
   switch (p) {
@@ -153,7 +155,7 @@ double HoldingPattern::behind_fix_m(const nav::LatLon& pos) const noexcept {
   return -nav::rhumb_vector_ne_m(spec_.fix.pos, pos).dot(inbound_.u_ne);
 }
 
-void HoldingPattern::begin_outbound(const GuidanceInput& in, const GuidanceParams& p) noexcept {
+void HoldingPattern::plan_outbound(const GuidanceInput& in, const GuidanceParams& p) noexcept {
   const double c = spec_.inbound_course_rad;
   const double v = in.tas_mps > 0 ? in.tas_mps : in.gs_mps;
   const double r_air = nav::turn_radius_m(std::max(v, 1.0), p.bank_nominal_rad);
@@ -174,16 +176,37 @@ void HoldingPattern::begin_outbound(const GuidanceInput& in, const GuidanceParam
   // the inbound course.
   const double offset = std::max(2 * r_air + spec_.turn * w_c * t_turn, 0.5 * r_air);
   const nav::LatLon q = nav::rhumb_direct(spec_.fix.pos, c + spec_.turn * 0.5 * kPi, offset);
-  outbound_ = make_segment(q, nav::rhumb_direct(q, c + kPi, d_end_m_ + units::nm_to_m(10.0)));
-  phase_ = HoldPhase::outbound;
-  timer_s_ = 0;
+  const nav::LatLon end = nav::rhumb_direct(q, c + kPi, d_end_m_);
+  // The outbound turn of theta rolls out at R: (r_t sin theta, r_t (1 - cos theta)) along the
+  // inbound course and to the holding side of the fix (2 r_t abeam for 180 deg), drifted by the
+  // wind for theta / pi T_turn. The leg runs from R to the end point (its course takes out the
+  // turn's drift), theta being the turn to that course (three fixed-point passes); it slants at
+  // most as if the end were r_t behind R along the outbound course [PROPOSED], and runs on past
+  // the end (the leg ends by its distance behind the fix).
+  const double w_abs = w.norm(), w_azi = std::atan2(w.y(), w.x());
+  double theta = kPi, course = c + kPi;
+  nav::LatLon r = spec_.fix.pos;
+  double along = r_air, across = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    const nav::LatLon abeam = nav::rhumb_direct(spec_.fix.pos, c + spec_.turn * 0.5 * kPi,
+                                                r_air * (1 - std::cos(theta)));
+    r = nav::rhumb_direct(abeam, c, r_air * std::sin(theta));
+    if (w_abs * t_turn > 1.0) r = nav::rhumb_direct(r, w_azi, w_abs * t_turn * theta / kPi);
+    const nav::Line re = nav::rhumb_inverse(r, end);
+    along = std::max(re.s_m * std::cos(re.azi_rad - (c + kPi)), r_air);
+    across = re.s_m * std::sin(re.azi_rad - (c + kPi));
+    course = c + kPi + std::atan2(across, along);
+    theta = std::clamp(wrap_2pi(spec_.turn * (course - c)), 0.5 * kPi, 1.5 * kPi);
+  }
+  outbound_ = make_segment(r, nav::rhumb_direct(r, course, std::hypot(along, across) +
+                                                               units::nm_to_m(10.0)));
+  phase_ = HoldPhase::turn_outbound;
 }
 
 control::LateralCommand HoldingPattern::step(const GuidanceInput& in, double r_t_m, double dt_s,
                                              const GuidanceParams& p) noexcept {
   alt_m_ = in.alt_m;
   const int t = spec_.turn;
-  const double outbound_hdg = wind_corrected_heading(spec_.inbound_course_rad + kPi, in, p);
   const double inbound_hdg = wind_corrected_heading(spec_.inbound_course_rad, in, p);
   auto turned = [&](double target) {
     return std::abs(wrap_pi(target - in.heading_rad)) < p.transition_end_rad;
@@ -201,7 +224,7 @@ control::LateralCommand HoldingPattern::step(const GuidanceInput& in, double r_t
       timer_s_ = 0;
       switch (entry_) {
         case HoldEntry::direct:
-          phase_ = HoldPhase::turn_outbound;
+          plan_outbound(in, p);
           break;
         case HoldEntry::teardrop:
           target_rad_ = spec_.inbound_course_rad + kPi - t * deg_to_rad(30);
@@ -233,12 +256,20 @@ control::LateralCommand HoldingPattern::step(const GuidanceInput& in, double r_t
         return heading(inbound_hdg, inbound_dir_);
       }
       return heading(wind_corrected_heading(target_rad_, in, p), 0);
-    case HoldPhase::turn_outbound:
-      if (turned(outbound_hdg)) {
-        begin_outbound(in, p);
+    case HoldPhase::turn_outbound: {
+      // The turn ends on the (wind-corrected) course of the outbound leg, earlier or later
+      // than the reciprocal of the inbound course when the wind drifts the turn across, so the
+      // leg never starts with a turn against the pattern's direction (Doc 8168's outbound
+      // heading corrected for the drift).
+      const double to_end = wind_corrected_heading(outbound_.course_rad, in, p);
+      const double rest = wrap_2pi(t * (to_end - in.heading_rad));
+      if (rest < p.transition_end_rad || rest > 2 * kPi - kPassedTurn_rad) {
+        phase_ = HoldPhase::outbound;
+        timer_s_ = 0;
         return step(in, r_t_m, dt_s, p);
       }
-      return heading(outbound_hdg, t);
+      return heading(to_end, t);
+    }
     case HoldPhase::outbound:
       timer_s_ += dt_s;
       if (behind_fix_m(in.pos) >= d_end_m_) {
@@ -276,8 +307,8 @@ control::LateralCommand HoldingPattern::step(const GuidanceInput& in, double r_t
           phase_ = HoldPhase::exited;
           return heading(inbound_hdg, 0);
         }
-        phase_ = HoldPhase::turn_outbound;
-        return heading(outbound_hdg, t);
+        plan_outbound(in, p);
+        return step(in, r_t_m, dt_s, p);
       }
       return track_segment(inbound_, in, r_t_m, p);
     }

@@ -19,11 +19,15 @@
 ///     Guidance does not fly speeds: speed_limit() is exposed for the aircraft / server to apply
 ///     unless a holding speed was commanded (HoldSpec::speed_cas_mps).
 /// Wind (Doc 8168: "outbound heading and timing corrected for wind, to achieve a 1 min inbound
-/// leg"): the outbound leg is tracked [8:1.3]-[8:1.5] with the wind correction [8:1.2] along the
-/// line parallel to the inbound course 2 r_t + w_h T_turn to the holding side (r_t at the true
-/// airspeed and nominal bank, w_h the wind toward the holding side: the inbound turn then rolls
-/// out on the inbound course; at least r_t / 2). It ends when the aircraft
-/// is d_end behind the fix, along the inbound course:
+/// leg"): the outbound leg ends at the point E on the line parallel to the inbound course
+/// 2 r_t - w_h T_turn to the holding side (r_t at the true airspeed and nominal bank, w_h the
+/// wind toward the holding side: the inbound turn then rolls out on the inbound course; at least
+/// r_t / 2). The outbound leg is the line from R (2 r_t to the holding side of the fix, drifted
+/// by the wind over the outbound turn) to E, slanting at most as if E were r_t behind R; the
+/// outbound turn rolls out on its wind-corrected course and it is tracked [8:1.3]-[8:1.5] with
+/// the wind correction [8:1.2] (the drift of the outbound turn is taken out by the leg's
+/// heading, not by a turn back against the pattern's direction). It ends when the aircraft is
+/// d_end behind the fix, along the inbound course:
 ///   d_end = leg distance, or  G_in T_in + w_a T_turn + c
 /// with the wind w = ground velocity - air velocity (measured), w_a its component along the
 /// inbound course, G_in = sqrt(V^2 - w_c^2) + w_a the inbound ground speed, T_turn = pi V /
@@ -121,7 +125,8 @@ class HoldingPattern {
   control::LateralCommand heading(double psi, int dir) const noexcept;
   control::LateralCommand track_segment(const Segment& s, const GuidanceInput& in, double r_t_m,
                                         const GuidanceParams& p) noexcept;
-  void begin_outbound(const GuidanceInput& in, const GuidanceParams& p) noexcept;
+  /// The outbound leg's end (d_end behind the fix on the wind-offset line) and the turn to it.
+  void plan_outbound(const GuidanceInput& in, const GuidanceParams& p) noexcept;
   double behind_fix_m(const nav::LatLon& pos) const noexcept;
 
   HoldSpec spec_;
