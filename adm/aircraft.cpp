@@ -82,7 +82,7 @@ AircraftModel::AircraftModel(const perf::AircraftType& type, const perf::GlobalP
 
 Aircraft::Aircraft(const AircraftModel& model, const dynamics::AircraftState& initial,
                    const dynamics::Environment& env)
-    : model_(&model), x_(initial) {
+    : model_(&model), x_(initial), approach_(model.type(), model.global(), initial.mass_kg) {
   const perf::AircraftType& t = model.type();
   if (!std::isfinite(initial.tas_mps) || initial.tas_mps <= 0.0 ||
       initial.tas_mps > 2.0 * atmosphere::cas_to_tas(t.vmo_cas_mps, initial.position.h_m, env.dT_K))
@@ -126,7 +126,7 @@ Aircraft::Aircraft(const AircraftModel& model, const dynamics::AircraftState& in
 
 Aircraft::Aircraft(const AircraftModel& model, const RunwayPosition& rwy, double mass_kg,
                    const dynamics::Environment& env)
-    : model_(&model) {
+    : model_(&model), approach_(model.type(), model.global(), mass_kg) {
   const perf::AircraftType& t = model.type();
   if (!std::isfinite(mass_kg) || mass_kg <= 0.0 || (t.m_min_kg > 0.0 && mass_kg < t.m_min_kg) ||
       (t.m_max_kg > 0.0 && mass_kg > t.m_max_kg))
@@ -285,7 +285,8 @@ control::LongitudinalInputs Aircraft::measure(const dynamics::Environment& env,
   in.thrust_idle_N = perf::descent_thrust_N(t, model_->global(), h, V, env.dT_K, cfg);
   const double q = 0.5 * c.rho_kgpm3 * V * V;
   in.drag_N = q * t.wing_area_m2 *
-              perf::drag_coefficient(t, cfg, cl_prev, gear_down_, lon_.speed_brakes ? 1.0 : 0.0);
+              perf::drag_coefficient(t, cfg, cl_prev, gear_down_,
+                                     lon_.speed_brakes || approach_brakes_ ? 1.0 : 0.0);
   in.cl_max = model_->cl_limit(cfg);
   return in;
 }
@@ -315,14 +316,27 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
   const atmosphere::Conditions c = atmosphere::conditions(x_.position.h_m, env.dT_K);
   dT_K_ = env.dT_K;
 
-  // The vertical guidance's targets replace the pilot's while it is active (seed 10.3).
-  const bool vg = vertical_.active;
-  const double h_c = vg ? vertical_.h_m : targets_.h_m;
+  // The vertical guidance's targets replace the pilot's while it is active (seed 10.3); cleared
+  // for an ILS, the approach guidance's (prepare for approach, 10.2).
+  vertical::VerticalTarget prepare;
+  if (ils_armed_)
+    prepare = prepare_for_approach(env, c);
+  else
+    approach_brakes_ = false;
+  const vertical::VerticalTarget& vt = vertical_.active ? vertical_ : prepare;
+  const bool vg = vt.active;
+  const double h_c = vg ? vt.h_m : targets_.h_m;
   control::SpeedRequest req = targets_.speed;
-  if (vg && vertical_.speed.kind == vertical::SpeedKind::cas)
-    req = {SpeedCommand::cas, vertical_.speed.value, 0.0};
-  else if (vg && vertical_.speed.kind == vertical::SpeedKind::mach)
-    req = {SpeedCommand::mach, 0.0, vertical_.speed.value};
+  if (ils_armed_ && approach_.active()) {
+    // 10.2: the approach schedule (Tables 5.2/5.3), a slower commanded CAS standing.
+    const double v_app = control::approach_schedule_cas_mps(
+        t, g, std::max(0.0, x_.position.h_m - ils_.elevation_m), x_.mass_kg);
+    if (req.kind != SpeedCommand::cas || req.cas_mps > v_app) req = {SpeedCommand::cas, v_app, 0.0};
+  }
+  if (vg && vt.speed.kind == vertical::SpeedKind::cas)
+    req = {SpeedCommand::cas, vt.speed.value, 0.0};
+  else if (vg && vt.speed.kind == vertical::SpeedKind::mach)
+    req = {SpeedCommand::mach, 0.0, vt.speed.value};
   // Schedule phase, latched inside the altitude band so a level-off keeps its speed.
   const double e3 = h_c - x_.position.h_m;
   if (e3 > control::plane::kAltError_m)
@@ -344,8 +358,8 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
     in.thrust_max_N *= control::terminal::kClimbOutThrustShare;  // V§10.A.4
 
   const control::LongitudinalTarget lt{h_c, spd.unit, spd.value,
-                                       vg ? vertical_.vs_commanded : targets_.vs_commanded,
-                                       vg ? vertical_.vs_mps : targets_.vs_mps};
+                                       vg ? vt.vs_commanded : targets_.vs_commanded,
+                                       vg ? vt.vs_mps : targets_.vs_mps};
   const control::LongitudinalOutput lo =
       control::longitudinal_step(model_->gains(), model_->longitudinal_params(), lt, in, dt, lon_);
   // The take-off/landing bank limits below BADA's H_max,TO (400 ft, the seed's manoeuvre height
@@ -360,7 +374,7 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
   u.phi_des_rad = phi_des;
   u.config = cfg;
   u.gear_down = gear_down_;
-  u.spoiler_fraction = lo.spoiler_fraction;
+  u.spoiler_fraction = approach_brakes_ ? 1.0 : lo.spoiler_fraction;
   u.thrust_mode = thrust_mode_of(lo.region, model_->longitudinal_params().region55_full);
   const dynamics::StepStatus st = model_->integrator().step(env, u, x_);
 
@@ -369,7 +383,7 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
              spd.value,
              lo.cl,
              lo.thrust_N,
-             lo.spoiler_fraction,
+             u.spoiler_fraction,
              phi_des,
              in.thrust_max_N,
              in.thrust_idle_N,
@@ -402,6 +416,21 @@ control::ResolvedSpeed Aircraft::update_devices(const control::ResolvedSpeed& wa
     v_min = departure_ ? std::max(vmin[flaps_], control::climb_out_speed_cas_mps(flaps_, vmin))
                        : vmin[flaps_];
     v_lim = fs.limit_cas_mps[flaps_];
+  } else if (ils_armed_ && approach_.active()) {
+    // Prepare for approach (10.1.1, Figure 10.3): the flaps the energy management selects (set
+    // speeds, urgency), one setting per step below its limit speed, never retracting; the gear
+    // by the urgency or in the landing configuration, below V_LE.
+    const auto vmin = control::config_min_speeds(t, g, m, h, c);
+    const control::FlapSpeeds fs = control::flap_speeds(t, m);
+    const vertical::Devices& dev = approach_.devices();
+    if (flaps_ < std::min(dev.flap, control::kFlapSettings - 1) &&
+        cas <= fs.limit_cas_mps[static_cast<std::size_t>(flaps_ + 1)])
+      ++flaps_;
+    if ((dev.gear_down || flaps_ == control::kFlapSettings - 1) &&
+        cas <= control::gear_limit_cas_mps(t))
+      gear_down_ = true;
+    v_min = vmin[static_cast<std::size_t>(flaps_)];
+    v_lim = fs.limit_cas_mps[static_cast<std::size_t>(flaps_)];
   } else if (flaps_ > 0 || (commanded && want < v_min_clean)) {
     const auto vmin = control::config_min_speeds(t, g, m, h, c);
     const control::FlapSpeeds fs = control::flap_speeds(t, m);

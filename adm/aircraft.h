@@ -5,7 +5,7 @@
 ///
 /// AircraftModel is built once per type and step size at load (it designs the longitudinal
 /// gains, seed 6, and the discrete roll model, seed 2.14) and is shared read-only by every
-/// aircraft of the type. Aircraft is a small value (< 1 KB) that the server steps in parallel.
+/// aircraft of the type. Aircraft is a small value (about 1.2 KB) that the server steps in parallel.
 ///
 /// Commands (called between ticks by the server, never during step()) validate their input and
 /// throw tgf::Error with the field and value when it is outside what the type can fly; a
@@ -69,6 +69,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "adm/control/flap_schedule.h"
@@ -77,6 +78,7 @@
 #include "adm/control/longitudinal_gains.h"
 #include "adm/control/speed_schedule.h"
 #include "adm/dynamics/integrator.h"
+#include "adm/guidance/vertical/approach_guidance.h"
 #include "adm/guidance/vertical/crossing_planner.h"
 #include "adm/guidance/vertical/speed_limit.h"
 #include "adm/performance/aircraft_type.h"
@@ -227,6 +229,15 @@ class Aircraft {
   double glide_slope_deviation_m() const;
   /// V_LD of the approach (CAS [m/s]), fixed at glide-slope capture (0 before).
   double landing_speed_cas_mps() const { return v_ld_mps_; }
+  /// Prepare for approach (seed 10.2, vertical/approach_guidance.h): from the ILS clearance to
+  /// glide-slope capture, a high aircraft descends to the glide slope's altitude at Q and slows
+  /// to the approach speed there, and the energy gradients choose flaps, speed brakes and gear.
+  const vertical::ApproachGuidance& approach_guidance() const { return approach_; }
+  /// Guidance seam: the distance along a filed route to the threshold (10.7) [m]; NaN (the
+  /// default, and after each glide-slope capture) for the vectored distance of 10.8-10.9.
+  void set_route_distance_to_runway(double x_m) noexcept { route_to_go_m_ = x_m; }
+  /// The speed brakes of the approach energy management are out (seed 10.1.3 triggers 2, 4).
+  bool approach_speed_brakes() const { return approach_brakes_; }
   /// Navigation seam: the indicated glide path lies this much above the true one [m] (0: none).
   void set_glide_slope_error(double error_m) noexcept {
     gs_error_m_ = std::isfinite(error_m) ? error_m : 0.0;
@@ -286,6 +297,9 @@ class Aircraft {
   dynamics::StepStatus initial_climb_step(const dynamics::Environment& env) noexcept;
   dynamics::StepStatus approach_step(const dynamics::Environment& env) noexcept;
   dynamics::StepStatus rollout_step(const dynamics::Environment& env) noexcept;
+  /// Prepare for approach this step: the approach guidance's answer (inactive when not high).
+  vertical::VerticalTarget prepare_for_approach(const dynamics::Environment& env,
+                                                const atmosphere::Conditions& c) noexcept;
   /// Along-track (+ past the threshold) and cross-track (+ right) of the ILS runway [m].
   void ils_geometry(double& along_m, double& cross_m) const noexcept;
   /// Captures the glide slope when the clearance's conditions hold (true: now in approach).
@@ -321,6 +335,9 @@ class Aircraft {
   double v_ld_mps_ = 0.0;
   double flare_scale_ = 1.0;  ///< control::flare_rate_scale at the start of the flare
   double device_timer_s_ = 0.0;  ///< time since the last flap step on the approach
+  vertical::ApproachGuidance approach_;
+  double route_to_go_m_ = std::numeric_limits<double>::quiet_NaN();
+  bool approach_brakes_ = false;
   Touchdown touchdown_;
 };
 

@@ -2,6 +2,7 @@
 // Seed 5.2.3 (5.53)-(5.55), 10.1.1, 10.1.4-10.1.6, 12.11.2; L§8.4.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "adm/aircraft.h"
@@ -49,6 +50,7 @@ void Aircraft::command_ils(const guidance::Localizer& loc, double gs_angle_rad, 
   runway_elevation_m_ = ils_.elevation_m;
   runway_course_rad_ = ils_.course_rad;
   ils_armed_ = true;
+  approach_.begin(x_.mass_kg);  // prepare for approach (10.2)
   touchdown_ = Touchdown{};
 }
 
@@ -69,6 +71,8 @@ void Aircraft::command_go_around(std::optional<double> missed_approach_altitude_
 
 void Aircraft::begin_go_around(double h_m) {
   ils_armed_ = false;
+  approach_.end();
+  approach_brakes_ = false;
   const bool was_on_slope = on_approach(flight_phase_);
   flight_phase_ = FlightPhase::airborne;
   targets_.h_m = h_m;
@@ -133,10 +137,17 @@ bool Aircraft::try_glide_slope_capture(const dynamics::Environment& env) noexcep
   const double lead = terminal::kGlideSlopeCaptureLead_s * std::max(0.0, x_.tas_mps) *
                       std::tan(ils_.gs_angle_rad);
   if (x_.position.h_m < h_gs - lead || d_antenna > terminal::kGlideSlopeRange_m) return false;
+  // Prepare for approach from high (10.2): met from below, unless already inside Q.
+  if (approach_.descending() && x_.position.h_m > h_gs &&
+      d > terminal::kOuterMarker_m + units::nm_to_m(3.0))
+    return false;
   const perf::AircraftType& t = model_->type();
   const atmosphere::Conditions c = atmosphere::conditions(x_.position.h_m, env.dT_K);
   flight_phase_ = FlightPhase::approach;
   ils_armed_ = false;
+  approach_.end();  // the landing sequence flies its own devices from here
+  approach_brakes_ = false;
+  route_to_go_m_ = std::numeric_limits<double>::quiet_NaN();
   go_around_ = false;
   departure_ = false;
   v_ld_mps_ = control::landing_speed_cas_mps(t, model_->global(), x_.mass_kg);

@@ -92,9 +92,10 @@ TEST_F(AircraftTest, GuidanceBankTargetIsFlown_Sec7_1) {
   EXPECT_NEAR(units::rad_to_deg(ac.state().phi_rad), 20.0, 0.05);
 }
 
-// DESIGN.md: the per-aircraft state stays small (budget about 2 KB).
+// DESIGN.md: the per-aircraft state stays small (budget about 2 KB; 1.25 KB with the
+// approach guidance's energy manager and crossing planner, seed 10.2).
 TEST(AircraftBudget, PerAircraftStateIsSmall) {
-  EXPECT_LE(sizeof(Aircraft), 1024u);
+  EXPECT_LE(sizeof(Aircraft), 1280u);
   EXPECT_LE(sizeof(control::LongitudinalState), 256u);
 }
 
