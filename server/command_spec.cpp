@@ -370,7 +370,11 @@ constexpr std::array kTable = {
             "then the glide slope, slow down with flaps and gear, flare, land and roll out; the "
             "aircraft is removed at the end of its landing roll, as DEL does. Replaces the "
             "route. Refused for a runway without an ILS (nav data ils: false). A ROUTE ending "
-            "at an AIRPORT/RWY threshold flies its localizer only.",
+            "at an AIRPORT/RWY threshold flies its localizer only. Until the glide slope the "
+            "aircraft prepares for the approach (seed 10.2): it slows on the approach speed "
+            "schedule (a slower SPD stands) and, cleared above the glide slope's altitude 10 nm "
+            "out, descends to the slope's altitude 3 nm outside the outer marker by then, with "
+            "speed brakes, flaps and gear as its energy needs, to meet the slope from below.",
     .example = "ILS KLM123 KJFK/04L"}),
   declare<&commands::go_around>({
     .verb = "GOAROUND", .group = "Route",

@@ -128,5 +128,39 @@ TEST(AircraftStep, IlsLandingDoesNotAllocate) {
   EXPECT_TRUE(ac.rollout_finished());
 }
 
+// Prepare for approach from high (seed 10.2: the approach guidance's crossing planner, energy
+// manager and speed brakes, then the capture from below) allocates nothing per tick.
+TEST(AircraftStep, HighIlsArrivalDoesNotAllocate) {
+  const perf::AircraftType* type = test::fleet_type("A320");
+  if (!type)
+    GTEST_FAIL() << "open fleet type A320 missing from " << TGF_SOURCE_DIR << "/config/aircraft";
+  const AircraftModel model(*type, test::global_params(), 0.5);
+  dynamics::Environment env;
+  const nav::LatLon thr{units::deg_to_rad(40.622), units::deg_to_rad(-73.7856)};
+  const auto loc = guidance::make_localizer("KJFK/04L", thr, units::deg_to_rad(31.1), 3680);
+  dynamics::AircraftState x =
+      test::level_state(units::ft_to_m(9000), units::kt_to_mps(260), type->m_ref_kg);
+  const nav::LatLon p = nav::rhumb_direct(thr, units::deg_to_rad(211.1), units::nm_to_m(28));
+  x.position.lat_rad = p.lat_rad;
+  x.position.lon_rad = p.lon_rad;
+  x.psi_rad = units::deg_to_rad(31.1);
+  Aircraft ac(model, x, env);
+  guidance::RouteGuidance g(guidance::NavConfig{}, "ALLOC3", 0.5);
+  g.update(ac, env);
+  g.ils_approach(loc, units::deg_to_rad(31.1));
+  ac.command_ils(loc, loc.gs_angle_rad, loc.tch_m);
+  bool brakes = false, approach = false;
+  const long before = g_allocations.load();
+  for (int i = 0; i < 2400 && !approach; ++i) {
+    g.update(ac, env);
+    ac.step(env);
+    brakes = brakes || ac.approach_speed_brakes();
+    approach = ac.phase() == FlightPhase::approach;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(brakes);
+  EXPECT_TRUE(approach);
+}
+
 }  // namespace
 }  // namespace tgf
