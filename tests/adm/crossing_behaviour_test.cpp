@@ -48,6 +48,7 @@ struct Flight {
   int descent_entries = 0;      // times the aircraft entered a descent (hysteresis)
   int vs_reversals = 0;         // descending <-> climbing reversals
   VerticalTarget first;
+  std::vector<double> hdot_fpm;  // every step
 };
 
 class Harness {
@@ -111,6 +112,7 @@ class Harness {
       flown_m += gs * kDt_s;
       for (auto& fx : fixes) fx.distance_m -= gs * kDt_s;
       const double hdot_fpm = mps_to_fpm(ac_.state().tas_mps * std::sin(ac_.state().gamma_rad));
+      f.hdot_fpm.push_back(hdot_fpm);
       if (!down && hdot_fpm < -300) {
         down = true;
         ++f.descent_entries;
@@ -247,6 +249,64 @@ TEST_F(CrossingScenario, StarWithThreeRestrictionsIsFlownInOrder) {
     EXPECT_EQ(f.first.miss_index, -1);
     EXPECT_EQ(f.vs_reversals, 0) << "tail " << tail_kt;
     EXPECT_LE(f.descent_entries, 3) << "tail " << tail_kt;
+  }
+}
+
+/// Vertical-speed sign changes of a time history (dt steps): a sign is descending (< -300 ft/min),
+/// level (within +-100 ft/min) or climbing (> 300 ft/min) once held 10 s; counts the changes of
+/// sign and the descent -> level -> descent reversals.
+struct SignChanges {
+  int changes = 0, descent_level_descent = 0;
+};
+SignChanges count_sign_changes(const std::vector<double>& hdot_fpm) {
+  SignChanges c;
+  int held = 0, candidate = 0, held_n = 0;
+  int before_level = 0;  // the sign before the present level segment
+  const int hold_n = static_cast<int>(10.0 / kDt_s);
+  for (const double v : hdot_fpm) {
+    const int sgn = v < -300 ? -1 : v > 300 ? 1 : std::abs(v) <= 100 ? 0 : candidate;
+    if (sgn == candidate) {
+      ++held_n;
+    } else {
+      candidate = sgn;
+      held_n = 1;
+    }
+    if (held_n == hold_n && candidate != held) {
+      ++c.changes;
+      if (candidate == 0) before_level = held;
+      if (held == 0 && candidate == -1 && before_level == -1) ++c.descent_level_descent;
+      held = candidate;
+    }
+  }
+  return c;
+}
+
+// The oscillation check, on a plain descent with restrictions: from FL250 at 300 kt,
+// at or below FL200 40 nm ahead, then 10,000 ft at 250 kt 95 nm ahead (a continuous descent is
+// possible): counted from the vertical speed itself, at most one descent -> level -> descent
+// reversal and no climb, with and without a 50 kt tail wind, for the three engine types.
+TEST_F(CrossingScenario, PlainDescentWithRestrictionsDoesNotOscillate) {
+  for (const char* code : {"A320", "B744", "AT72"}) {
+    for (const double tail_kt : {0.0, 50.0}) {
+      const perf::AircraftType* t = type(code);
+      if (!t) return;
+      const bool prop = t->engine_type == perf::EngineType::turboprop;
+      Harness hn(*t, prop ? 20000 : 25000, prop ? 240 : 300, prop ? 0.5 : 0.78, tail_kt);
+      const Flight f = hn.fly(
+          {fix(1, 40, AltitudeRestriction::at_or_below(ft_to_m(prop ? 16000 : 20000))),
+           fix(2, 95, AltitudeRestriction::at(ft_to_m(10000)),
+               SpeedRestriction::cas(kt_to_mps(prop ? 200 : 250)))},
+          3 * 3600);
+      const SignChanges c = count_sign_changes(f.hdot_fpm);
+      std::printf("%s tail %.0f: %d sign changes, %d descent-level-descent\n", code, tail_kt,
+                  c.changes, c.descent_level_descent);
+      ASSERT_EQ(f.crossed.size(), 2u) << code;
+      EXPECT_NEAR(f.crossed[1].h_ft, 10000, 200.0) << code << " tail " << tail_kt;
+      EXPECT_LE(c.descent_level_descent, 1) << code << " tail " << tail_kt;
+      // level -> descent -> (level -> descent) -> level: at most four changes
+      EXPECT_LE(c.changes, 4) << code << " tail " << tail_kt;
+      EXPECT_EQ(f.vs_reversals, 0) << code << " tail " << tail_kt;
+    }
   }
 }
 
