@@ -9,7 +9,9 @@
 /// build/validation), plus DIR/index.csv (file, type, scenario, title, kind). tools/validate
 /// renders the CSVs as PNG strip charts like the seed's figures (docs/validation.md). The jets also
 /// fly a holding pattern (seed 8.3.3, RouteGuidance + HoldSpec) at 10,000 ft in a 50 kt wind from
-/// four directions; its CSV has the same columns, east/north from the holding fix.
+/// four directions; its CSV has the same columns, east/north from the holding fix; and a STAR
+/// descent with three crossing restrictions (seed 10.3, VerticalGuidance), against the distance
+/// flown, with the restrictions in DIR/<stem>.restrictions.
 /// Errors: one line on stderr, exit status 2.
 
 #include <CLI/CLI.hpp>
@@ -30,6 +32,7 @@
 #include "adm/dynamics/wind_field.h"
 #include "adm/guidance/localizer.h"
 #include "adm/guidance/route_guidance.h"
+#include "adm/guidance/vertical/vertical_guidance.h"
 #include "adm/navigation/nav_database.h"
 #include "adm/performance/fleet_loader.h"
 #include "adm/performance/performance.h"
@@ -356,6 +359,79 @@ void fly_hold(const AircraftModel& model, double from_deg, const std::filesystem
   }
 }
 
+/// A STAR-like descent with three crossing restrictions (seed 10.3), flown as the server flies
+/// ADDWPT/ROUTE restrictions (RouteGuidance + VerticalGuidance): from FL250 at 300 kt / M.78 on a
+/// route north from 40N 75W through D20 (no restriction), D45 (window FL170-FL190), D75 (at or
+/// below 12,000 ft, 280 kt) to D105 (at 8,000 ft, 250 kt), then level. The CSV has t_s, alt_ft,
+/// cas_kt, vs_fpm, dist_nm (flown), spoiler; `restrictions` gets dist_nm,lo_ft,hi_ft per fix.
+void fly_descent(const AircraftModel& model, const std::filesystem::path& csv,
+                 const std::filesystem::path& restrictions) {
+  const dynamics::Environment env;
+  const nav::LatLon start{units::deg_to_rad(40.0), units::deg_to_rad(-75.0)};
+  dynamics::AircraftState x;
+  x.position = {start.lat_rad, start.lon_rad, ft_to_m(25000)};
+  x.psi_rad = 0;
+  x.mass_kg = model.type().m_ref_kg;
+  x.tas_mps = atmosphere::cas_to_tas(
+      std::min(kt_to_mps(300), atmosphere::mach_to_cas(0.78, x.position.h_m)), x.position.h_m);
+  Aircraft ac(model, x, env);
+  ac.command_speed_cas_mach(kt_to_mps(300), std::min(0.78, model.type().mmo));
+  struct Fix {
+    double d_nm;
+    guidance::AltitudeConstraint kind;
+    double lo_ft, hi_ft, cas_kt;
+  };
+  const Fix fixes[] = {{20, guidance::AltitudeConstraint::none, 0, 0, 0},
+                       {45, guidance::AltitudeConstraint::window, 17000, 19000, 0},
+                       {75, guidance::AltitudeConstraint::at_or_below, 0, 12000, 280},
+                       {105, guidance::AltitudeConstraint::at, 8000, 8000, 250}};
+  guidance::Route route;
+  std::ofstream rs(restrictions);
+  if (!rs) throw Error(restrictions.string() + ": cannot write");
+  rs << "dist_nm,lo_ft,hi_ft\n";
+  for (const Fix& f : fixes) {
+    guidance::Waypoint w;
+    w.id = "D" + std::to_string(static_cast<int>(f.d_nm));
+    w.pos = nav::rhumb_direct(start, 0.0, units::nm_to_m(f.d_nm));
+    w.constraints.altitude = f.kind;
+    if (f.kind == guidance::AltitudeConstraint::at_or_below) {
+      w.constraints.alt_m = ft_to_m(f.hi_ft);
+    } else {
+      w.constraints.alt_m = ft_to_m(f.lo_ft);
+      w.constraints.alt_upper_m = ft_to_m(f.hi_ft);
+    }
+    if (f.cas_kt > 0) w.constraints.cas_max_mps = kt_to_mps(f.cas_kt);
+    route.append_waypoint(w);
+    if (f.kind != guidance::AltitudeConstraint::none)
+      rs << f.d_nm << "," << (f.kind == guidance::AltitudeConstraint::at_or_below ? 0 : f.lo_ft)
+         << "," << f.hi_ft << "\n";
+  }
+  guidance::RouteGuidance g(guidance::NavConfig{}, "DESC1", model.dt_s());
+  g.manager().assign_route(std::move(route));
+  g.manager().capture_automatic();
+  vertical::VerticalGuidance vg(model.type(), model.global());
+  std::ofstream out(csv);
+  if (!out) throw Error(csv.string() + ": cannot write");
+  out << "t_s,alt_ft,cas_kt,vs_fpm,dist_nm,spoiler\n";
+  const double dt = model.dt_s();
+  double flown_m = 0;
+  for (int i = 0; i <= static_cast<int>(1800 / dt) && flown_m < units::nm_to_m(115); ++i) {
+    const auto& s = ac.state();
+    char line[160];
+    std::snprintf(line, sizeof line, "%.1f,%.1f,%.2f,%.1f,%.3f,%.1f\n", i * dt,
+                  units::m_to_ft(s.position.h_m),
+                  units::mps_to_kt(atmosphere::tas_to_cas(s.tas_mps, s.position.h_m)),
+                  units::mps_to_fpm(s.tas_mps * std::sin(s.gamma_rad)), units::m_to_nm(flown_m),
+                  ac.last_step().spoiler_fraction);
+    out << line;
+    g.update(ac, env);
+    vg.update(ac, g.manager(), g.last_input(), env.dT_K);
+    if (ac.step(env) != dynamics::StepStatus::ok)
+      throw Error("descent: the dynamics returned a non-finite state at t = " + std::to_string(i * dt));
+    flown_m += ac.state().tas_mps * std::cos(ac.state().gamma_rad) * dt;
+  }
+}
+
 /// The speed a pilot flies level toward the final approach fix before the glide slope: 180 kt
 /// for the jets (the usual ATC "180 kt to the marker"), 160 kt for the turboprop, 90 kt for the
 /// piston.
@@ -487,6 +563,20 @@ int main(int argc, char** argv) {
         }
       }
       if (it->second.engine_type != perf::EngineType::jet) continue;
+      {
+        const std::string stem = code + "_descent_restrictions";
+        const char* title =
+            "STAR from FL250: FL170-190 at 45 nm, 12,000 ft- 280 kt at 75, 8,000 ft 250 kt at "
+            "105 (seed 10.3)";
+        if (list) {
+          std::cout << stem << "  " << title << "\n";
+        } else {
+          fly_descent(model, std::filesystem::path(out_dir) / (stem + ".csv"),
+                      std::filesystem::path(out_dir) / (stem + ".restrictions"));
+          index << stem << ".csv," << code << ",descent_restrictions,des,\"" << code << ": "
+                << title << "\"\n";
+        }
+      }
       for (const double from : {0.0, 90.0, 180.0, 270.0}) {
         char id[32], title[160];
         std::snprintf(id, sizeof id, "hold_wind_%03.0f", from);
