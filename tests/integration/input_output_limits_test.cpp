@@ -171,7 +171,7 @@ TEST(OutputErrors, ATraceThatCannotBeWrittenIsLoggedOnceAndEndsWithAWholeRow) {
   std::istringstream lines(text);
   std::size_t rows = 0;
   for (std::string line; std::getline(lines, line); ++rows)
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 21)  // 22 columns (trace_writer.cpp)
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 22)  // 23 columns (trace_writer.cpp)
         << "row " << rows << ": " << line;
   EXPECT_GT(rows, 100u);
 }

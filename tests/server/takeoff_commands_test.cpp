@@ -243,8 +243,9 @@ TEST_F(Departure, TraceAppendsGearOnGroundAndPhase) {
   std::filesystem::remove(path);
   // The existing columns keep their order; the three new ones follow region.
   EXPECT_NE(header.find(",cl,config,region,gear,on_ground,phase"), std::string::npos) << header;
-  EXPECT_TRUE(parked.ends_with(",TO,none,down,1,parked")) << parked;
-  EXPECT_TRUE(rolling.ends_with(",TO,12 take-off ground run,down,1,takeoff_roll")) << rolling;
+  // speed_brakes (approach energy management) follows phase: 0 on the runway.
+  EXPECT_TRUE(parked.ends_with(",TO,none,down,1,parked,0")) << parked;
+  EXPECT_TRUE(rolling.ends_with(",TO,12 take-off ground run,down,1,takeoff_roll,0")) << rolling;
 }
 
 TEST_F(Departure, DisFrameShowsGearAndWeightOnWheelsOnTheRunwayThenNeither) {
