@@ -240,6 +240,9 @@ void Aircraft::command_speed_schedule() {
 
 void Aircraft::command_heading(double psi_rad, control::TurnDirection dir) {
   if (!std::isfinite(psi_rad)) reject(model_->type(), "heading_rad", psi_rad, "not finite");
+  if (flight_phase_ == FlightPhase::rollout)
+    reject(model_->type(), "heading_rad", psi_rad, "on the landing roll");
+  break_off_approach();  // an ATC vector cancels the ILS clearance (localizer and glide slope)
   set_lateral({control::LateralMode::heading, units::wrap_2pi(psi_rad), dir, 0.0});
 }
 
@@ -340,8 +343,8 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
   control::LongitudinalInputs in = measure(env, c, lon_.cl_prev);
   if (go_around_ && departure_)
     in.thrust_max_N *= g.c_th_to;  // go-around thrust until the flaps are clean [PROPOSED]
-  else if (departure_)
-    in.thrust_max_N *= control::terminal::kClimbOutThrustShare;  // V§10.A.4
+  else if (departure_)  // V§10.A.4: 90 % of the take-off (maximum) thrust until clean
+    in.thrust_max_N *= control::terminal::kClimbOutThrustShare * g.c_th_to;
 
   const control::LongitudinalTarget lt{h_c, spd.unit, spd.value,
                                        vg ? vertical_.vs_commanded : targets_.vs_commanded,
@@ -491,7 +494,13 @@ dynamics::StepStatus Aircraft::initial_climb_step(const dynamics::Environment& e
   control::LongitudinalMeasures m;
   m.hdot_mps = in.tas_mps * std::sin(in.gamma_rad);
   m.speed = in.cas_mps;
-  lon_.speed_desired = v_r_mps_;
+  // The initial climb holds the climb-out speed V_R + dV_2 (holding V_R itself pulls the
+  // excess take-off thrust into a 20 deg climb that the plane cannot hold at 400 ft).
+  // It ramps there from V_R (seed 12.11.1: "special ramping of the speed input", climb and
+  // acceleration together); a step would trade the lift-off's climb for speed.
+  const double v_climb_out = v_r_mps_ + control::terminal::kInitialClimbSpeedIncrement_mps;
+  lon_.speed_desired = std::clamp(
+      lon_.speed_desired + control::terminal::kInitialClimbSpeedRamp_mps2 * dt, v_r_mps_, v_climb_out);
   const control::Region prev = lon_.region;
   const double cl_law = control::lift_coefficient_law(model_->gains(), control::Region::liftoff,
                                                       prev, 0.0, m, control::SpeedUnit::cas, dt,
@@ -522,7 +531,7 @@ dynamics::StepStatus Aircraft::initial_climb_step(const dynamics::Environment& e
   uc.gear_down = gear_down_;
   uc.thrust_mode = perf::ThrustMode::climb;
   const dynamics::StepStatus st = model_->integrator().step(env, uc, x_);
-  report_ = {control::Region::liftoff, control::SpeedUnit::cas, v_r_mps_, u.cl, u.thrust_N, 0.0,
+  report_ = {control::Region::liftoff, control::SpeedUnit::cas, v_climb_out, u.cl, u.thrust_N, 0.0,
              phi_des, in.thrust_max_N, in.thrust_idle_N, 0.0, st, uc.config, gear_down_};
   if (x_.position.h_m - runway_elevation_m_ >= control::terminal::kInitialClimbHeight_m) {
     // 400 ft: gear up (10.1.5), the plane toward the cleared altitude on the climb schedule.

@@ -238,6 +238,8 @@ class Aircraft {
   void command_speed_mach(double mach);
   void command_speed_cas_mach(double cas_mps, double mach);
   void command_speed_schedule();
+  /// On an ILS clearance (armed or on the glide slope) a heading breaks the approach off
+  /// (break_off_approach). Throws tgf::Error on the landing roll or a non-finite heading.
   void command_heading(double psi_rad,
                        control::TurnDirection dir = control::TurnDirection::shortest);
   /// The guidance seam: any lateral target (heading with direction, or bank).
@@ -291,6 +293,10 @@ class Aircraft {
   /// Captures the glide slope when the clearance's conditions hold (true: now in approach).
   bool try_glide_slope_capture(const dynamics::Environment& env) noexcept;
   void begin_go_around(double missed_approach_altitude_m);
+  /// A heading vector on the approach: the ILS clearance ends (armed or captured); on the
+  /// glide slope the aircraft levels at its altitude (at least kInitialClimbHeight above the
+  /// runway) and holds its CAS in the present configuration.
+  void break_off_approach();
   /// The devices for this step and the speed target inside the configuration's envelope.
   control::ResolvedSpeed update_devices(const control::ResolvedSpeed& wanted,
                                         const atmosphere::Conditions& c, double cas_mps);
@@ -319,7 +325,8 @@ class Aircraft {
   bool go_around_ = false;  ///< missed approach: go-around thrust until the flaps are clean
   double gs_error_m_ = 0.0;
   double v_ld_mps_ = 0.0;
-  double flare_scale_ = 1.0;  ///< control::flare_rate_scale at the start of the flare
+  double flare_h_m_ = 0.0;     ///< flare height H_f (control::flare_height_m), fixed at capture
+  double flare_rate_mps_ = 0.0;  ///< the glide-path rate V_G tan(gamma) the flare starts from
   double device_timer_s_ = 0.0;  ///< time since the last flap step on the approach
   Touchdown touchdown_;
 };

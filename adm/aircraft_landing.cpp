@@ -87,6 +87,22 @@ void Aircraft::begin_go_around(double h_m) {
   }
 }
 
+void Aircraft::break_off_approach() {
+  ils_armed_ = false;
+  if (!on_approach(flight_phase_)) return;
+  // A vector-off: level where the aircraft is (not below the manoeuvre height), the present
+  // CAS held as a commanded speed so the en-route device logic keeps the configuration.
+  const double cas = atmosphere::tas_to_cas(x_.tas_mps, x_.position.h_m, dT_K_);
+  flight_phase_ = FlightPhase::airborne;
+  targets_.h_m = std::max(x_.position.h_m, ils_.elevation_m + terminal::kInitialClimbHeight_m);
+  targets_.vs_commanded = false;
+  targets_.vs_mps = 0.0;
+  targets_.speed = {SpeedCommand::cas, cas, 0.0};
+  phase_ = targets_.h_m > x_.position.h_m ? control::SchedulePhase::climb
+                                          : control::SchedulePhase::cruise;
+  lon_.region = control::Region::none;  // the plane enters bumpless from the dual law
+}
+
 void Aircraft::ils_geometry(double& along_m, double& cross_m) const noexcept {
   const double dn = (x_.position.lat_rad - ils_.lat_rad) * ils_m_per_rad_lat_;
   const double de = units::wrap_pi(x_.position.lon_rad - ils_.lon_rad) * ils_m_per_rad_lon_;
@@ -168,10 +184,15 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
   const double vg = (vh * std::cos(x_.psi_rad) + w.north_mps) * std::cos(ils_.course_rad) +
                     (vh * std::sin(x_.psi_rad) + w.east_mps) * std::sin(ils_.course_rad);
 
+  // The flare law is flown on the height kFlareLead ahead (H + lead h_dot): the aircraft's
+  // altitude rate follows its command that much late, and the ideal profile is what it flies.
+  const double hdot = V * std::sin(x_.gamma_rad);
+  const double H_lead = H + terminal::kFlareLead_s * std::min(hdot, 0.0);
   if (flight_phase_ == FlightPhase::approach &&
-      H <= control::flare_start_height_m(vg, ils_.gs_angle_rad)) {
+      H_lead <= control::flare_height_m(vg, ils_.gs_angle_rad, ils_.tch_m)) {
     flight_phase_ = FlightPhase::flare;
-    flare_scale_ = control::flare_rate_scale(vg, ils_.gs_angle_rad);
+    flare_h_m_ = std::max(H_lead, 0.0);
+    flare_rate_mps_ = std::max(0.0, vg) * std::tan(ils_.gs_angle_rad);
   }
   const bool flare = flight_phase_ == FlightPhase::flare;
   const control::Region region = flare ? control::Region::flare : control::Region::approach;
@@ -188,10 +209,22 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
                       lon_.thrust_prev_N <= 1.02 * report_.thrust_idle_N;
   const bool gate = H <= terminal::kLandingGateHeight_m;
   bool brakes = false;
+  // Desired speed: the approach schedule at the height above the runway (Tables 5.2/5.3), a
+  // speed commanded on the slope down to the stabilised height, V_LD in the flare. The schedule
+  // never raises the desired speed after capture: it only brings it down to V_LD.
+  double v_target = control::approach_schedule_cas_mps(t, g, std::max(0.0, H), x_.mass_kg);
+  const bool commanded = targets_.speed.kind == SpeedCommand::cas && H > terminal::kStabilisedHeight_m;
+  if (commanded) v_target = targets_.speed.cas_mps;
+  else v_target = std::min(v_target, lon_.speed_desired);
+  if (flare) v_target = v_ld_mps_;
   device_timer_s_ += dt;
   if (flaps_ < control::kFlapSettings - 1) {
-    const bool below_limit = cas <= fs.limit_cas_mps[flaps_ + 1];
-    const bool want = control::scheduled_flaps(cas, fs) > flaps_ || ((urgent || gate) && below_limit);
+    // The urgency procedure takes the next setting only where it can fly the desired speed
+    // (Tables 10.1/10.2: never above its limit speed); else it uses the speed brakes.
+    const double next_limit = fs.limit_cas_mps[flaps_ + 1] - terminal::kLimitSpeedMargin_mps;
+    const bool below_limit = cas <= next_limit;
+    const bool want = control::scheduled_flaps(cas, fs) > flaps_ ||
+                      (gate && below_limit) || (urgent && below_limit && v_target <= next_limit);
     if (want && device_timer_s_ >= terminal::kFlapStepInterval_s) {
       ++flaps_;
       device_timer_s_ = 0.0;
@@ -207,19 +240,16 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
   if (flare) brakes = false;
   const perf::Config cfg = control::flap_config(flaps_);
 
-  // Desired speed: the approach schedule at the height above the runway (Tables 5.2/5.3), a
-  // speed commanded on the slope down to the stabilised height, V_LD in the flare.
-  double v_target = control::approach_schedule_cas_mps(t, g, std::max(0.0, H), x_.mass_kg);
-  if (targets_.speed.kind == SpeedCommand::cas && H > terminal::kStabilisedHeight_m)
-    v_target = targets_.speed.cas_mps;
-  if (flare) v_target = v_ld_mps_;
-  v_target = std::max(v_target, vmin[flaps_]);
+  // Inside the flown configuration's speeds: its minimum speed, and its limit speed (less a
+  // margin so the speed law's overshoot stays below it).
+  v_target = std::max(vmin[flaps_],
+                      std::min(v_target, fs.limit_cas_mps[flaps_] - terminal::kLimitSpeedMargin_mps));
   const double ramp = terminal::kApproachSpeedRamp_mps2 * dt;
   lon_.speed_desired = std::clamp(v_target, lon_.speed_desired - ramp, lon_.speed_desired + ramp);
 
   double hd = 0.0;
   if (flare) {
-    hd = flare_scale_ * control::flare_rate_mps(H);
+    hd = control::flare_rate_mps(std::max(H_lead, 0.0), flare_h_m_, flare_rate_mps_);
   } else {
     const double h_gs =
         control::glide_slope_altitude_m(d, ils_.gs_angle_rad, ils_.tch_m, ils_.elevation_m) +

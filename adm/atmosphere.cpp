@@ -1,5 +1,6 @@
 #include "adm/atmosphere.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.h"
@@ -74,6 +75,28 @@ double crossover_altitude(double cas_mps, double mach) {
     return kT0_K * (1.0 - theta) / kLapse_Kpm;
   }
   return kTropopause_m - kRAir_JpkgK * kT11_K / kG0_mps2 * std::log(delta / delta11);
+}
+
+namespace {
+// Geopotential thickness from sea level to pressure altitude h with the ISA offset dT:
+// h + dT/L ln(T0 / T_ISA(h)) in the troposphere, then (T11 + dT) / T11 per metre above.
+double true_geopotential_m(double h_m, double dT_K) {
+  const double hl = std::min(h_m, kTropopause_m);
+  double H = hl + dT_K / kLapse_Kpm * std::log(kT0_K / (kT0_K - kLapse_Kpm * hl));
+  if (h_m > kTropopause_m) H += (h_m - kTropopause_m) * (kT11_K + dT_K) / kT11_K;
+  return H;
+}
+// Doc 7488 geopotential to geometric height: z = r H / (r - H).
+constexpr double kGeopotentialRadius_m = 6356766.0;
+double to_geometric_m(double H_m) {
+  return kGeopotentialRadius_m * H_m / (kGeopotentialRadius_m - H_m);
+}
+}  // namespace
+
+double geometric_height_m(double h_m, double dT_K, double datum_m) {
+  if (h_m == datum_m) return datum_m;
+  return datum_m + to_geometric_m(true_geopotential_m(h_m, dT_K)) -
+         to_geometric_m(true_geopotential_m(datum_m, dT_K));
 }
 
 }  // namespace tgf::atmosphere

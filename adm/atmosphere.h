@@ -60,6 +60,14 @@ inline double tas_to_mach(double tas_mps, double h_m, double dT_K = 0.0) {
   return tas_to_mach(tas_mps, conditions(h_m, dT_K));
 }
 
+/// Geometric height above mean sea level of pressure altitude h on a day with ISA offset dT [m].
+/// The hydrostatic thickness scales with T / T_ISA (dH/dh_p = (T_ISA + dT) / T_ISA, integrated
+/// in closed form per layer; BADA 3 user manual 3.12 section 3.1), measured from a datum whose
+/// pressure altitude is its elevation: datum_m 0 is the standard sea level; a runway's
+/// elevation is the model's local QNH, where the wheels on the runway are at its elevation
+/// (h = datum gives datum exactly). Geopotential to geometric with Doc 7488's r = 6,356,766 m.
+double geometric_height_m(double h_m, double dT_K, double datum_m = 0.0);
+
 /// Pressure altitude at which a CAS and a Mach number give the same TAS [m]
 /// (BADA 3 eq. 3.1-27, extended into the isothermal layer). It does not depend on dT.
 double crossover_altitude(double cas_mps, double mach);

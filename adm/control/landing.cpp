@@ -24,19 +24,31 @@ double flare_rate_mps(double height_m) {
   return units::ft_to_m(kFlareC2_per_ft_s * H * H - kFlareC1_per_s * H - kFlareC0_ft_s);
 }
 
-double flare_start_height_m(double vg_mps, double gs) {
-  // c2 H^2 - c1 H - c0 = -r (ft/s): the lower root, when it lies below 100 ft.
-  const double r = units::m_to_ft(std::max(0.0, vg_mps) * std::tan(gs));
-  const double disc = kFlareC1_per_s * kFlareC1_per_s - 4.0 * kFlareC2_per_ft_s * (r - kFlareC0_ft_s);
-  const double h100 = units::m_to_ft(kFlareHeight_m);
-  if (disc <= 0.0) return kFlareHeight_m;
-  const double h = (kFlareC1_per_s - std::sqrt(disc)) / (2.0 * kFlareC2_per_ft_s);
-  return units::ft_to_m(std::clamp(h, 0.0, h100));
+double flare_rate_mps(double height_m, double hf_m, double r_gs_mps, double c0) {
+  const double u = hf_m > 0.0 ? std::clamp(height_m / hf_m, 0.0, 1.0) : 0.0;
+  return -(c0 + (std::max(r_gs_mps, c0) - c0) * (2.0 * u - u * u));
 }
 
-double flare_rate_scale(double vg_mps, double gs) {
+namespace {
+// G(rho) = int_0^1 du / (rho + (1 - rho)(2u - u^2)) = atanh(a) / a, a = sqrt(1 - rho).
+double flare_stretch(double vg_mps, double gs) {
   const double r = std::max(0.0, vg_mps) * std::tan(gs);
-  return std::max(1.0, r / -flare_rate_mps(kFlareHeight_m));
+  const double rho = std::clamp(kFlareTouchdownRate_mps / std::max(r, 1e-9), 1e-6, 1.0);
+  const double a = std::sqrt(1.0 - rho);
+  return a < 1e-6 ? 1.0 : std::atanh(a) / a;
+}
+}  // namespace
+
+double flare_height_m(double vg_mps, double gs, double tch_m) {
+  const double gpip = tch_m / std::tan(gs);
+  const double fl = std::max(kTouchdownAim_m - gpip, kMinFlareFloat_m);
+  const double stretch = flare_stretch(vg_mps, gs) - 1.0;
+  if (stretch <= 0.0) return kMinFlareHeight_m;
+  return std::clamp(fl * std::tan(gs) / stretch, kMinFlareHeight_m, kFlareHeight_m);
+}
+
+double flare_touchdown_distance_m(double vg_mps, double gs, double tch_m, double hf_m) {
+  return (tch_m + hf_m * (flare_stretch(vg_mps, gs) - 1.0)) / std::tan(gs);
 }
 
 double landing_speed_cas_mps(const perf::AircraftType& t, const perf::GlobalParams& g,

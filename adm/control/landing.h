@@ -15,6 +15,7 @@
 /// Units SI (heights [m], rates [m/s], speeds [m/s], angles [rad]). Pure, allocation-free.
 /// Proven by tests/adm/landing_test.cpp.
 
+#include "adm/control/terminal_constants.h"
 #include "adm/performance/performance.h"
 
 namespace tgf::control {
@@ -28,16 +29,25 @@ double glide_slope_rate_mps(double h_gs_m, double h_m, double ground_speed_mps,
 /// Region 10: the flare's desired altitude rate at height H above the runway (H clamped to
 /// [0, 100 ft]).
 double flare_rate_mps(double height_m);
-/// Where Region 10 begins [PROPOSED, generalising the seed's tangency]: the height at which the
-/// flare law's rate equals the glide-slope rate V_G tan(gamma_GS), at most 100 ft (the seed's
-/// law is tangent to a 3 deg slope at 100 ft for about 126 kt; a slower aircraft would first
-/// be pushed down steeper than its slope, so it starts lower on the same law).
-double flare_start_height_m(double ground_speed_mps, double gs_angle_rad);
-/// The flare law's rates are multiplied by this [PROPOSED]: 1 up to the law's design speed
-/// (-11 ft/s at 100 ft), above it V_G tan(gamma_GS) / 11 ft/s, so the flare of a faster
-/// aircraft is still tangent to its glide path at 100 ft and takes the seed's distance instead
-/// of floating down the runway.
-double flare_rate_scale(double ground_speed_mps, double gs_angle_rad);
+/// The seed's flare law for this aircraft [PROPOSED generalisation]: the same quadratic with
+/// the seed's three constraints, tangent to the aircraft's own glide path (rate r_gs =
+/// V_G tan(gamma_GS)) with zero slope at the flare height H_f, touchdown at c0:
+///   h_dot_d = -(c0 + (r_gs - c0)(2u - u^2)),  u = H / H_f clamped to [0, 1].
+/// H_f = 100 ft, r_gs = 11 ft/s and c0 = 1 ft/s is flare_rate_mps(H) exactly; tgf flies
+/// c0 = kFlareTouchdownRate (terminal_constants.h says why).
+double flare_rate_mps(double height_m, double flare_height_m, double glide_rate_mps,
+                      double touchdown_rate_mps = terminal::kFlareTouchdownRate_mps);
+/// Where Region 10 begins [PROPOSED]. From H_f the law above covers (H_f / tan gamma) G along
+/// the runway, G = atanh(a) / a, a = sqrt(1 - c0 / r_gs) (c0 = kFlareTouchdownRate); the glide path meets the runway
+/// TCH / tan gamma past the threshold, so the wheels touch down at
+///   x_td = TCH / tan gamma + (H_f / tan gamma)(G - 1).
+/// H_f puts x_td at kTouchdownAim (at least kMinFlareFloat past the glide path's runway point),
+/// within [kMinFlareHeight, 100 ft]. The seed's flare from 100 ft at 126 kt floats to about
+/// 850 m past the threshold, the far edge of the touchdown zone.
+double flare_height_m(double ground_speed_mps, double gs_angle_rad, double tch_m);
+/// x_td above for a flare from flare_height_m [m past the threshold].
+double flare_touchdown_distance_m(double ground_speed_mps, double gs_angle_rad, double tch_m,
+                                  double flare_height_m);
 /// V_LD = C_v_min V_stall,LD(m) (CAS).
 double landing_speed_cas_mps(const perf::AircraftType& t, const perf::GlobalParams& g,
                              double mass_kg);

@@ -56,10 +56,20 @@ inline constexpr double kRotationLead_mps = units::kt_to_mps(20.0);
 /// (Raymer, Aircraft Design: A Conceptual Approach, 6th ed., Table 17.1: 0.03 dry concrete /
 /// asphalt) [PROPOSED].
 inline constexpr double kRollingFriction = 0.03;
+/// Region 14 holds V_R + this, not V_R (seed 5.2.2; the MD-80 of 12.11.1 settles "near V_R",
+/// within the digest's +-10 kt, AT-12-26): the all-engines climb-out speed of airline practice
+/// is V2 + 10 kt, V2 a few knots above V_R (CS 25.107) [PROPOSED].
+inline constexpr double kInitialClimbSpeedIncrement_mps = units::kt_to_mps(10.0);
+/// ... reached from V_R at this rate [PROPOSED: about the acceleration the fleet's take-off
+/// thrust leaves while it climbs at V_R].
+inline constexpr double kInitialClimbSpeedRamp_mps2 = units::kt_to_mps(1.0);
 /// Manoeuvre height: take-off thrust and flaps, Region 14, end here [doc 5.2.2, 400 ft AGL].
 inline constexpr double kInitialClimbHeight_m = units::ft_to_m(400.0);
 /// After the gear is up the available thrust is limited to this share of maximum until the
-/// flaps are clean [doc V§10.A.4, 12.11.1 "90 %"].
+/// flaps are clean [doc V§10.A.4, 12.11.1 "90 %"]. The maximum is the take-off thrust the
+/// aircraft climbed on (C_th,TO x maximum climb thrust): 90 % of maximum climb thrust would cut
+/// 25 % at 400 ft, in the steep initial climb, and the speed would sag below V_R while the C_L
+/// law pitches down (issue 10) [reading of "maximum", PROPOSED].
 inline constexpr double kClimbOutThrustShare = 0.90;
 /// Default initial cleared altitude above the runway [doc 5.2.2 "cruise at 6000 ft"; taken above
 /// the runway so a high airport still climbs away, PROPOSED].
@@ -74,13 +84,33 @@ namespace tgf::control::terminal {
 /// ICAO Annex 10 / Doc 8168 standard ILS, 3 deg and 50 ft].
 inline constexpr double kDefaultGlideSlope_rad = units::deg_to_rad(3.0);
 inline constexpr double kDefaultTch_m = units::ft_to_m(50.0);
-/// Region 10 starts this high above the runway [doc 5.2.3].
+/// Region 10 starts this high above the runway [doc 5.2.3]; tgf starts the seed's law at most
+/// this high, lower where the touchdown aim asks (control::flare_height_m).
 inline constexpr double kFlareHeight_m = units::ft_to_m(100.0);
 /// Flare law h_dot_d = c2 H^2 - c1 H - c0 [ft/s, H in ft]: tangent to the 3 deg slope at 100 ft,
 /// 1 ft/s at touchdown [REC L§8.4, the printed equation is garbled].
 inline constexpr double kFlareC2_per_ft_s = 0.001;
 inline constexpr double kFlareC1_per_s = 0.2;
 inline constexpr double kFlareC0_ft_s = 1.0;
+/// The flare aims the wheels at this distance past the threshold: the aiming point marking of
+/// ICAO Annex 14 Vol I 5.2.5 begins 400 m past the threshold (runways of 2,400 m and more) and
+/// is 45-60 m long; the touchdown zone extends to 900 m (5.2.6) [PROPOSED: its middle].
+inline constexpr double kTouchdownAim_m = 430.0;
+/// The flare floats at least this far past the point where the glide path meets the runway
+/// (a high TCH puts that point near or past the aim) [PROPOSED].
+inline constexpr double kMinFlareFloat_m = 100.0;
+/// The flare starts no lower than this [PROPOSED: the FAA Airplane Flying Handbook,
+/// FAA-H-8083-3, starts a light airplane's round-out 10-20 ft above the runway].
+inline constexpr double kMinFlareHeight_m = units::ft_to_m(15.0);
+/// The flare law is evaluated at the height this far ahead along the present altitude rate
+/// (the C_L law's response time on the open fleet; a pilot flares on the closing rate, not on
+/// the height alone) [PROPOSED, tuned so the touchdown sink stays below 3 ft/s].
+inline constexpr double kFlareLead_s = 1.0;
+/// The touchdown rate c0 of the flare law as tgf flies it: 2 ft/s, not the seed's 1 ft/s. With
+/// 1 ft/s the C_L law levels the jets of the open fleet a few feet up and they float 300-500 m
+/// (touchdowns at 0.1 ft/s, 700-1,000 m past the threshold); with 2 ft/s they touch down at
+/// 0.8-2 ft/s near the aiming point, inside the seed's 3 ft/s (L§ item 38) [PROPOSED, tuned].
+inline constexpr double kFlareTouchdownRate_mps = units::ft_to_m(2.0);
 /// Region 11 ends (the aircraft leaves the simulation) at V_IAS <= V_LD - this [REC L§8.4,
 /// printed "0 knots below"].
 inline constexpr double kRolloutEndMargin_mps = units::kt_to_mps(20.0);
@@ -114,6 +144,10 @@ inline constexpr double kUrgencySpeedExcess_mps = units::kt_to_mps(5.0);
 /// speeds (gear and landing flaps set before the 1,000 ft stabilised-approach gate of seed
 /// 12.11.2 / digest AT-12-27) [PROPOSED].
 inline constexpr double kLandingGateHeight_m = units::ft_to_m(1500.0);
+/// The approach flies at least this far below the limit speed V_lim of the configuration it
+/// flies, and takes the next setting only this far below its V_lim (Tables 10.1/10.2), so the
+/// speed law's overshoot stays under the placard [PROPOSED].
+inline constexpr double kLimitSpeedMargin_mps = units::kt_to_mps(5.0);
 /// On the approach one flap step follows another no sooner than this (the flaps of a jet take
 /// 10-20 s per setting; a step per update would be a configuration jump) [PROPOSED].
 inline constexpr double kFlapStepInterval_s = 8.0;

@@ -100,6 +100,8 @@ struct LandingRun {
   double stop_past_threshold_m = -1;
   double worst_lateral_m = 0;      ///< |cross-track| at touchdown
   bool flaps_never_retract = true;
+  double worst_over_limit_mps = -1e9;  ///< max CAS - V_lim of the flown configuration, airborne
+  double worst_rise_mps = 0;           ///< max CAS above its lowest value since capture
   std::string phases;
 };
 
@@ -111,6 +113,8 @@ LandingRun land(Arrival& a) {
   double t_capture = -1, t = 0;
   double prev_abs = -1, trend = 0, ref_abs = -1;
   int flaps_prev = control::flap_setting(ac.config());
+  const control::FlapSpeeds limits = control::flap_speeds(ac.model().type(), ac.state().mass_kg);
+  double min_since_capture = 1e9;
   for (int i = 0; i < 4000 && r.stop_past_threshold_m < 0; ++i) {
     const double along_before = ac.distance_past_threshold_m();
     const double cas_before =
@@ -136,6 +140,17 @@ LandingRun land(Arrival& a) {
                   control::flap_setting(ac.config()), ac.gear_down(),
                   units::mps_to_fpm(ac.last_step().hdot_desired_mps),
                   m_to_ft(ac.glide_slope_deviation_m()));
+    const double cas_now =
+        atmosphere::tas_to_cas(ac.state().tas_mps, ac.state().position.h_m, a.env.dT_K);
+    if (!ac.on_ground()) {
+      const int flown = control::flap_setting(ac.last_step().config);
+      r.worst_over_limit_mps = std::max(r.worst_over_limit_mps,
+                                        cas_now - limits.limit_cas_mps[flown]);
+    }
+    if (t_capture >= 0 && !ac.on_ground()) {
+      min_since_capture = std::min(min_since_capture, cas_now);
+      r.worst_rise_mps = std::max(r.worst_rise_mps, cas_now - min_since_capture);
+    }
     const int f = control::flap_setting(ac.config());
     if (t_capture >= 0 && f < flaps_prev) r.flaps_never_retract = false;
     flaps_prev = f;
@@ -177,10 +192,12 @@ LandingRun land(Arrival& a) {
   (void)prev_abs;
   r.v_ld_mps = ac.landing_speed_cas_mps();
   std::printf("%s: capture %.1f nm, worst GS dev after 60 s %.1f ft, %d reversals, gear+LD at "
-              "%.0f ft, threshold %.1f kt (V_LD %.1f), touchdown %.0f m sink %.2f ft/s at %.1f "
-              "kt, lateral %.1f m, removal %.0f m, stop %.0f m; %s\n",
+              "%.0f ft, CAS - V_lim <= %.1f kt, rise after capture %.1f kt, threshold %.1f kt "
+              "(V_LD %.1f), touchdown %.0f m sink %.2f ft/s at %.1f kt, lateral %.1f m, removal "
+              "%.0f m, stop %.0f m; %s\n",
               ac.model().type().code.c_str(), r.capture_d_m / 1852.0,
               m_to_ft(r.worst_dev_after_60s_m), r.dev_reversals, m_to_ft(r.config_set_agl_m),
+              mps_to_kt(r.worst_over_limit_mps), mps_to_kt(r.worst_rise_mps),
               mps_to_kt(r.threshold_cas_mps), mps_to_kt(r.v_ld_mps),
               r.td.distance_past_threshold_m, m_to_ft(r.td.sink_rate_mps),
               mps_to_kt(r.td.cas_mps), r.worst_lateral_m, r.removal_past_threshold_m,
@@ -212,17 +229,22 @@ double mass_of(const perf::AircraftType& t, double share) {
   return lo + share * (hi - lo);
 }
 
-void expect_bands(const LandingRun& r, const char* code) {
+void expect_bands(const LandingRun& r, const char* code, int max_reversals = 1) {
   SCOPED_TRACE(code);
   EXPECT_GT(r.capture_d_m, 0.0) << "never captured the glide slope";
   EXPECT_LE(m_to_ft(r.worst_dev_after_60s_m), 20.0);
-  EXPECT_LE(r.dev_reversals, 1);
+  EXPECT_LE(r.dev_reversals, max_reversals);
   EXPECT_GT(m_to_ft(r.config_set_agl_m), 1000.0) << "gear + landing flaps not set by 1,000 ft";
   EXPECT_TRUE(r.flaps_never_retract);
+  // Tables 10.1/10.2: never faster than the limit speed of the configuration flown.
+  EXPECT_LE(mps_to_kt(r.worst_over_limit_mps), 1.0);
+  // After capture the speed only comes down the schedule (no rise at capture).
+  EXPECT_LE(mps_to_kt(r.worst_rise_mps), 3.0);
   EXPECT_NEAR(mps_to_kt(r.threshold_cas_mps), mps_to_kt(r.v_ld_mps), 5.0);
   ASSERT_TRUE(r.td.valid) << "no touchdown";
-  EXPECT_GE(r.td.distance_past_threshold_m, 150.0);
-  EXPECT_LE(r.td.distance_past_threshold_m, 900.0);
+  // Well inside the 150-900 m zone: around the aiming point (kTouchdownAim, ICAO Annex 14).
+  EXPECT_GE(r.td.distance_past_threshold_m, 300.0);
+  EXPECT_LE(r.td.distance_past_threshold_m, 600.0);
   EXPECT_GT(r.td.sink_rate_mps, 0.0);
   EXPECT_LT(m_to_ft(r.td.sink_rate_mps), 3.0);
   EXPECT_LT(r.worst_lateral_m, ft_to_m(50.0)) << "digest AT-12-27: lateral < 50 ft at touchdown";
@@ -258,6 +280,17 @@ TEST_P(IlsLanding, HotAndHighAirport) {
   const LandingRun r0 = land(s);
   EXPECT_GT(r.stop_past_threshold_m - r.td.distance_past_threshold_m,
             r0.stop_past_threshold_m - r0.td.distance_past_threshold_m);
+}
+
+// Issue 10: established at a commanded speed below the schedule (an A320 at 180 kt, say), the
+// capture releases the speed and it only comes down from there, inside the limit speeds.
+TEST_P(IlsLanding, CommandedSpeedBelowTheScheduleAtCapture) {
+  const perf::AircraftType& t = type(GetParam().code);
+  const double m = mass_of(t, GetParam().mass_share);
+  const double cas = control::approach_schedule_cas_mps(t, test::global_params(), ft_to_m(1800), m);
+  Arrival a(t, m, 0.0, 0.0, ft_to_m(2500), cas);
+  // the capture from the slower speed may overshoot the slope once more before it settles
+  expect_bands(land(a), t.code.c_str(), 2);
 }
 
 // With the ILS error models on (localizer and glide-slope bends, receiver biases) the aircraft
@@ -347,6 +380,42 @@ TEST_P(IlsLanding, GoAroundClimbsAway) {
   }
 }
 
+// A heading on the glide slope is a vector-off (issue 10): the localizer and glide slope are
+// broken off, the aircraft levels at its altitude and flies the heading; no capture again.
+TEST(IlsCommands, HeadingOnTheApproachBreaksItOff) {
+  const perf::AircraftType& t = type("A320");
+  const double m = mass_of(t, 0.5);
+  const double cas = control::approach_schedule_cas_mps(t, test::global_params(), ft_to_m(3000), m);
+  Arrival a(t, m, 0.0, 0.0, ft_to_m(2500), cas);
+  for (int i = 0; i < 4000; ++i) {
+    a.tick();
+    if (a.ac.phase() == FlightPhase::approach &&
+        a.ac.state().position.h_m < ft_to_m(1500))
+      break;
+  }
+  ASSERT_EQ(a.ac.phase(), FlightPhase::approach);
+  const double h0 = a.ac.state().position.h_m;
+  const double psi = units::wrap_2pi(a.loc.course_rad + deg_to_rad(60.0));
+  a.ac.command_heading(psi);
+  a.guidance.manager().hold_heading(psi);  // what the HDG handler does
+  EXPECT_EQ(a.ac.phase(), FlightPhase::airborne);
+  EXPECT_FALSE(a.ac.ils_armed());
+  double lowest = h0, highest = h0;
+  for (int i = 0; i < 360; ++i) {  // 3 min
+    a.tick();
+    lowest = std::min(lowest, a.ac.state().position.h_m);
+    highest = std::max(highest, a.ac.state().position.h_m);
+    EXPECT_EQ(a.ac.phase(), FlightPhase::airborne);
+  }
+  // levels within 150 ft of where it was told (the descent at 700 ft/min takes a few seconds
+  // to stop) and holds it; the heading is flown.
+  EXPECT_GT(m_to_ft(lowest), m_to_ft(h0) - 150.0);
+  EXPECT_LT(m_to_ft(highest), m_to_ft(h0) + 100.0);
+  EXPECT_NEAR(m_to_ft(a.ac.state().position.h_m), m_to_ft(h0), 50.0);
+  EXPECT_NEAR(units::rad_to_deg(units::wrap_pi(a.ac.state().psi_rad - psi)), 0.0, 2.0);
+  // On the landing roll a heading is refused.
+}
+
 TEST(IlsCommands, BadInputChangesNothing) {
   const perf::AircraftType& t = type("A320");
   const double m = mass_of(t, 0.5);
@@ -382,17 +451,55 @@ TEST(IlsCommands, AltitudeBeforeCaptureKeepsTheClearance) {
   EXPECT_EQ(a.ac.phase(), FlightPhase::approach);
 }
 
-TEST(FlareLaw, StartHeight) {
-  // Tangent at 100 ft for the seed's ~126 kt (-11 ft/s on 3 deg) and faster; lower for slower.
-  const double gs = deg_to_rad(3.0);
-  EXPECT_NEAR(m_to_ft(control::flare_start_height_m(kt_to_mps(150), gs)), 100.0, 1e-9);
+// The ideal flare distance along the runway, integrated numerically (independent of the closed
+// form in landing.cpp): dx = V_G dt, dH = h_dot_d dt from H_f to the ground.
+double integrated_flare_distance_m(double vg, double hf, double r_gs,
+                                   double c0 = control::terminal::kFlareTouchdownRate_mps) {
+  double H = hf, x = 0.0;
+  const double dt = 1e-3;
+  while (H > 0.0) {
+    H += dt * control::flare_rate_mps(H, hf, r_gs, c0);
+    x += vg * dt;
+  }
+  return x;
+}
+
+TEST(FlareLaw, SeedCoefficientsAndTouchdownAim) {
+  const double gs = deg_to_rad(3.0), tch = ft_to_m(50.0);
+  // From 100 ft tangent to 11 ft/s it is the seed's 0.001 H^2 - 0.2 H - 1 ft/s.
+  for (double H : {0.0, 10.0, 37.0, 64.0, 100.0})
+    EXPECT_NEAR(control::flare_rate_mps(ft_to_m(H), ft_to_m(100.0), ft_to_m(11.0), ft_to_m(1.0)),
+                control::flare_rate_mps(ft_to_m(H)), 1e-12);
+  // The seed's flare from 100 ft at its design speed (126 kt) floats to about 850 m, the far
+  // edge of the touchdown zone (the issue's observation): the closed form against integration.
   const double v126 = units::ft_to_m(11.0) / std::tan(gs);
-  EXPECT_NEAR(m_to_ft(control::flare_start_height_m(v126, gs)), 100.0, 0.5);
-  const double h60 = control::flare_start_height_m(kt_to_mps(60), gs);
-  EXPECT_GT(m_to_ft(h60), 10.0);
-  EXPECT_LT(m_to_ft(h60), 40.0);
-  // The law's rate at the start height is the aircraft's glide-slope rate.
-  EXPECT_NEAR(control::flare_rate_mps(h60), -kt_to_mps(60) * std::tan(gs), 1e-6);
+  const double x_seed = tch / std::tan(gs) +
+                        integrated_flare_distance_m(v126, ft_to_m(100.0), ft_to_m(11.0), ft_to_m(1.0)) -
+                        ft_to_m(100.0) / std::tan(gs);
+  EXPECT_GT(x_seed, 800.0);
+  const double x_100 = tch / std::tan(gs) +
+                       integrated_flare_distance_m(v126, ft_to_m(100.0), ft_to_m(11.0)) -
+                       ft_to_m(100.0) / std::tan(gs);
+  EXPECT_NEAR(control::flare_touchdown_distance_m(v126, gs, tch, ft_to_m(100.0)), x_100, 2.0);
+  // The flare height puts the ideal touchdown at the aiming point for every approach speed of
+  // the fleet (piston 60 kt to heavy jet 160 kt), starting 15-100 ft up.
+  for (double kt : {60.0, 90.0, 126.0, 140.0, 160.0}) {
+    SCOPED_TRACE(kt);
+    const double vg = kt_to_mps(kt), r = vg * std::tan(gs);
+    const double hf = control::flare_height_m(vg, gs, tch);
+    EXPECT_GE(m_to_ft(hf), 15.0 - 1e-9);
+    EXPECT_LE(m_to_ft(hf), 100.0 + 1e-9);
+    const double x = tch / std::tan(gs) + integrated_flare_distance_m(vg, hf, r) - hf / std::tan(gs);
+    if (m_to_ft(hf) < 100.0 - 1e-6) {
+      EXPECT_NEAR(x, control::terminal::kTouchdownAim_m, 3.0);
+    }
+    EXPECT_GT(x, 300.0);
+    EXPECT_LT(x, 600.0);
+    // Tangent at H_f, c0 at the wheels.
+    EXPECT_NEAR(control::flare_rate_mps(hf, hf, r), -r, 1e-12);
+    EXPECT_NEAR(control::flare_rate_mps(0.0, hf, r), -control::terminal::kFlareTouchdownRate_mps,
+                1e-12);
+  }
 }
 
 }  // namespace

@@ -4,8 +4,10 @@
 // piston, at sea level ISA and at a 5,000 ft airport at ISA +20 K.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "adm/aircraft.h"
@@ -32,6 +34,8 @@ struct TakeoffRun {
   bool flaps_in_order = true;
   bool clean = false;
   double reached_s = -1;      ///< time to the cleared altitude (within 100 ft)
+  double min_cas_airborne_mps = 1e9;  ///< lowest CAS from lift-off until the flaps are clean
+  bool retract_as_speed_builds = true;  ///< each flap step up at a higher CAS than the last
   std::string phases;         ///< the phase sequence, space separated
 };
 
@@ -54,6 +58,7 @@ TakeoffRun take_off(const perf::AircraftType& t, double mass_kg, double elevatio
   r.phases = to_string(last);
   int flaps_prev = control::flap_setting(ac.last_step().config);
   bool airborne = false;
+  double last_retract_cas = 0.0;
   for (int i = 0; i < 2400; ++i) {  // 20 min
     const bool was_ground = ac.on_ground();
     const bool gear_before = ac.gear_down();
@@ -74,7 +79,19 @@ TakeoffRun take_off(const perf::AircraftType& t, double mass_kg, double elevatio
     if (gear_before && !ac.gear_down()) r.gear_up_agl_m = x.position.h_m - elevation_m;
     const int f = control::flap_setting(ac.last_step().config);
     if (f > flaps_prev || flaps_prev - f > 1) r.flaps_in_order = false;
+    const double cas = atmosphere::tas_to_cas(x.tas_mps, x.position.h_m, dT_K);
+    if (f < flaps_prev) {
+      if (cas <= last_retract_cas) r.retract_as_speed_builds = false;
+      last_retract_cas = cas;
+    }
     flaps_prev = f;
+    if (airborne && (f > 0 || ac.gear_down()))
+      r.min_cas_airborne_mps = std::min(r.min_cas_airborne_mps, cas);
+    if (std::getenv("TGF_TO_TRACE") && i % 4 == 0)
+      std::printf("t %.0f %s H %.0f ft cas %.1f vdes %.1f cfg %d gear %d T %.0f region %d cl %.3f gam %.1f\n",
+                  (i + 1) * kDt_s, to_string(ac.phase()), m_to_ft(x.position.h_m - elevation_m),
+                  mps_to_kt(cas), mps_to_kt(ac.last_step().speed_target), f, ac.gear_down(),
+                  ac.last_step().thrust_N, static_cast<int>(ac.last_step().region), ac.last_step().cl, units::rad_to_deg(x.gamma_rad));
     if (airborne && r.reached_s < 0) {
       r.worst_sink_mps = std::min(r.worst_sink_mps, x.tas_mps * std::sin(x.gamma_rad));
       if (std::abs(x.position.h_m - cleared) < ft_to_m(100)) r.reached_s = (i + 1) * kDt_s;
@@ -82,10 +99,11 @@ TakeoffRun take_off(const perf::AircraftType& t, double mass_kg, double elevatio
   }
   r.clean = ac.config() == perf::Config::clean && !ac.gear_down();
   std::printf("%s m=%.0f kg elev=%.0f ft dT=%.0f: V_R %.1f kt, lift-off %.1f kt after %.0f m, "
-              "gear up at %.0f ft, worst sink %.2f m/s, cleared altitude after %.0f s; %s\n",
+              "gear up at %.0f ft, worst sink %.2f m/s, lowest CAS in flight %.1f kt, cleared "
+              "altitude after %.0f s; %s\n",
               t.code.c_str(), mass_kg, m_to_ft(elevation_m), dT_K, mps_to_kt(r.v_r_mps),
               mps_to_kt(r.liftoff_cas_mps), r.roll_m, m_to_ft(r.gear_up_agl_m), r.worst_sink_mps,
-              r.reached_s, r.phases.c_str());
+              mps_to_kt(r.min_cas_airborne_mps), r.reached_s, r.phases.c_str());
   return r;
 }
 
@@ -126,6 +144,11 @@ TEST_P(Takeoff, SeaLevelAtMtow_Sec5_2_2) {
   EXPECT_NEAR(m_to_ft(r.gear_up_agl_m), 400.0, 40.0);  // 10.1.5
   EXPECT_GT(r.worst_sink_mps, -0.3) << "sank after lift-off";
   EXPECT_TRUE(r.flaps_in_order);
+  // No speed dip after lift-off (issue 10): the climb-out holds at least V_R (CS 25.107: V2,
+  // the take-off safety speed, is above V_R) until the flaps are clean, and each flap step
+  // comes at a higher speed than the one before (10.1.2, 12.11.1: accelerate to retract).
+  EXPECT_GE(mps_to_kt(r.min_cas_airborne_mps), mps_to_kt(r.v_r_mps) - 1.0);
+  EXPECT_TRUE(r.retract_as_speed_builds);
   EXPECT_TRUE(r.clean);
   EXPECT_GT(r.reached_s, 0.0) << "never reached 6,000 ft above the runway";
 }
@@ -144,6 +167,8 @@ TEST_P(Takeoff, HotAndHighRollsLonger) {
   EXPECT_EQ(hh.phases, "takeoff_roll rotation initial_climb airborne");
   EXPECT_GT(hh.worst_sink_mps, -0.3);
   EXPECT_TRUE(hh.flaps_in_order);
+  EXPECT_GE(mps_to_kt(hh.min_cas_airborne_mps), mps_to_kt(hh.v_r_mps) - 1.0);
+  EXPECT_TRUE(hh.retract_as_speed_builds);
   EXPECT_GT(hh.reached_s, 0.0);
 }
 
