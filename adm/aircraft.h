@@ -32,9 +32,10 @@
 /// (RunwayPosition) is parked at the threshold on the runway course; command_takeoff() starts
 /// the ground roll at take-off thrust in the take-off configuration with the gear down; from
 /// V_R - 20 kt it rotates (C_L ramp), at V_R it lifts off and flies Region 14 (speed-only law
-/// on V_R at take-off thrust, runway course) to 400 ft above the runway, where the gear comes
-/// up and the speed-altitude plane takes over toward the cleared altitude (default 6,000 ft
-/// above the runway) on the climb schedule, thrust limited to 90 % and the flaps retracting
+/// on V_R ramping to V_R + 10 kt at take-off thrust, runway course) to 400 ft above the runway,
+/// where the gear comes up and the speed-altitude plane takes over toward the cleared altitude
+/// (default 6,000 ft above the runway) on the climb schedule, thrust limited to 90 % of the
+/// take-off thrust and the flaps retracting
 /// one setting at a time (10.1.2, flap_schedule.h), accelerating to retract them, until clean.
 /// Take-off thrust is BADA's C_th,TO x maximum climb thrust (5.47). The TO/LD bank limits
 /// apply in Region 14 and in flight below H_max,TO (400 ft) above the runway elevation (above
@@ -49,11 +50,13 @@
 /// reaches the glide slope from below or level (or is already above it inside the glide-slope
 /// coverage); then phase approach, Region 9: the dual law on (5.54) with the approach speed
 /// schedule of Tables 5.2/5.3 read at the height above the runway (a speed commanded on the
-/// glide slope holds down to 1,000 ft, kStabilisedHeight), flaps by the set speeds (10.1.1,
-/// never retracting, one step per update) and the gear down past the outer marker (10.1.5) or
-/// in the landing configuration. Phase flare, Region 10, from the height where the flare law
-/// meets the aircraft's glide-slope rate (100 ft at the seed's 126 kt, lower for slower types),
-/// on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11: C_L 0, idle,
+/// glide slope holds down to 1,000 ft, kStabilisedHeight; the schedule never raises the desired
+/// speed after capture), always inside the flown configuration's minimum and limit speeds
+/// (Tables 10.1/10.2), flaps by the set speeds (10.1.1, never retracting, one step per update)
+/// and the gear down past the outer marker (10.1.5) or in the landing configuration. Phase
+/// flare, Region 10, from the flare height (control::flare_height_m: the seed's quadratic
+/// tangent to the aircraft's glide path, started where it touches down at the aiming point,
+/// at most 100 ft), on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11: C_L 0, idle,
 /// spoiler, wheel brakes 0.3 W along the runway course, until rollout_finished() (5.55: the
 /// caller removes the aircraft). set_glide_slope_error() is the navigation seam (the ILS
 /// glide-slope error of nav/ils_error.h, fed by RouteGuidance). The lateral target stays the
@@ -128,7 +131,7 @@ enum class FlightPhase : std::uint8_t {
   initial_climb,  ///< Region 14, lift-off to 400 ft above the runway
   airborne,       ///< the speed-altitude plane (and CVS)
   approach,       ///< Region 9, on the glide slope
-  flare,          ///< Region 10, from 100 ft to touchdown
+  flare,          ///< Region 10, from the flare height (at most 100 ft) to touchdown
   rollout,        ///< Region 11, the landing ground run
 };
 /// One lower-case word per phase (the trace column), e.g. "takeoff_roll".

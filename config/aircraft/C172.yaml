@@ -26,17 +26,17 @@ envelope:
 
 aerodynamics:
   wing_area_m2: 16.2  # Cessna 172S POH section 1, 174 ft^2 (perf-data.md)
-  clbo: 1.875  # derived: CLbo = CLmax clean; k = 0 (BADA applies no buffet limit to pistons)
+  clbo: 1.538  # derived: CLbo = CLmax clean; k = 0 (BADA applies no buffet limit to pistons)
   k_buffet: 0.0  # derived: see clbo
   # V_stall at ref_kg, CAS. POH stall speeds at MTOW scaled by sqrt(m_ref/MTOW); IC/TO (flaps 10) and AP (flaps 20) at 30 % / 60 % of the CLmax step from clean to landing.
   # CR polar: CD0 = Cfe 0.0055 (Raymer T12.3) x Swet 64.7 m^2 (Roskam I T3.5, MTOW) / S 16.20; CD2 = 1/(pi e AR), AR = b^2/S = 7.469, e = 1/(1.05 + 0.007 pi AR) = 0.8236 (Obert).
   # Other configurations: CD0 + flap dCD0 (0.01, 0.015, 0.035, 0.065), e x (0.8, 0.775, 0.75, 0.725) / 0.825 (Roskam I Table 3.6 mid-range).
   configurations:
-    CR: {vstall_kt: 44.6, cd0: 0.02195, cd2: 0.05175}
-    IC: {vstall_kt: 41.9, cd0: 0.03195, cd2: 0.05336}
-    TO: {vstall_kt: 41.9, cd0: 0.03695, cd2: 0.05509}
-    AP: {vstall_kt: 39.7, cd0: 0.05695, cd2: 0.05692}
-    LD: {vstall_kt: 37.2, cd0: 0.08695, cd2: 0.05889}
+    CR: {vstall_kt: 49.2, cd0: 0.02195, cd2: 0.05175}
+    IC: {vstall_kt: 47.7, cd0: 0.03195, cd2: 0.05336}
+    TO: {vstall_kt: 47.7, cd0: 0.03695, cd2: 0.05509}
+    AP: {vstall_kt: 46.3, cd0: 0.05695, cd2: 0.05692}
+    LD: {vstall_kt: 44.6, cd0: 0.08695, cd2: 0.05889}
   gear_cd0: 0.02  # Roskam I Table 3.6 landing gear dCD0, mid-range
   spoiler_cd0: 0.0  # [PROPOSED] speed brakes fully out (none in flight)
   spoiler_cd2: 0.0  # [PROPOSED] no induced-drag increment
@@ -56,8 +56,8 @@ engine:
     ctdes_low: 0.07
     ctdes_high: 0.07
     hp_des_ft: 8000.0
-    ctdes_app: 0.3696
-    ctdes_ld: 0.6141
+    ctdes_app: 0.3772
+    ctdes_ld: 0.6972
     vdes_ref_kt: 108  # the descent CAS of the procedures
     mdes_ref: 0.2  # the descent Mach of the procedures
   fuel:  # derived: C_f1 = c_bhp 0.4 lb/(hp h) (Raymer T3.4) x 75 % of 180 hp; C_f3 the same at 30 % power

@@ -95,6 +95,7 @@ struct LandingRun {
   int dev_reversals = 0;           ///< sign changes of d|dev|/dt beyond 3 ft (monotone check)
   double config_set_agl_m = -1;    ///< height where gear down + landing flaps were first set
   double threshold_cas_mps = 0, v_ld_mps = 0;
+  double threshold_agl_m = -1;     ///< height over the threshold
   Touchdown td;
   double removal_past_threshold_m = -1;
   double stop_past_threshold_m = -1;
@@ -176,7 +177,10 @@ LandingRun land(Arrival& a) {
       prev_abs = ad;
     }
     const double along = ac.distance_past_threshold_m();
-    if (along_before < 0 && along >= 0) r.threshold_cas_mps = cas_before;
+    if (along_before < 0 && along >= 0) {
+      r.threshold_cas_mps = cas_before;
+      r.threshold_agl_m = h_agl;
+    }
     if (ac.rollout_finished() && r.removal_past_threshold_m < 0) {
       r.removal_past_threshold_m = along;
       r.td = ac.touchdown();
@@ -241,6 +245,16 @@ void expect_bands(const LandingRun& r, const char* code, int max_reversals = 1) 
   // After capture the speed only comes down the schedule (no rise at capture).
   EXPECT_LE(mps_to_kt(r.worst_rise_mps), 3.0);
   EXPECT_NEAR(mps_to_kt(r.threshold_cas_mps), mps_to_kt(r.v_ld_mps), 5.0);
+  // Over the threshold at the threshold crossing height (50 ft): the flare never starts so
+  // late or so low that the aircraft has sunk below it (within 10 ft, one step's descent).
+  EXPECT_GT(m_to_ft(r.threshold_agl_m), 40.0);
+  EXPECT_LT(m_to_ft(r.threshold_agl_m), 60.0);
+  if (std::string(code) == "C172") {
+    // Cessna 172S POH section 4: normal landing approach 60-70 KIAS with flaps 30 at 2,550 lb;
+    // at the test's 999 kg the same lift coefficients give 60-70 x sqrt(999/1157) = 56-65 kt.
+    EXPECT_GE(mps_to_kt(r.threshold_cas_mps), 55.0);
+    EXPECT_LE(mps_to_kt(r.threshold_cas_mps), 66.0);
+  }
   ASSERT_TRUE(r.td.valid) << "no touchdown";
   // Well inside the 150-900 m zone: around the aiming point (kTouchdownAim, ICAO Annex 14).
   EXPECT_GE(r.td.distance_past_threshold_m, 300.0);
