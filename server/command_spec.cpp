@@ -264,7 +264,10 @@ constexpr std::array kTable = {
              arg<&SetHeading::turn>("L|R", A::turn, kOptional)},
     .help = "Fly a heading (deg, 0-360; magnetic where the nav data give a variation, unless "
             "the scenario says headings: true; POS says which), turning the shorter way or the "
-            "way given; leaves route guidance.",
+            "way given; leaves route guidance. On an ILS clearance (before or after the glide "
+            "slope) it is a vector-off: the approach is cancelled, the aircraft levels at its "
+            "altitude (at least 400 ft above the runway) and holds its speed. Refused on the "
+            "landing roll.",
     .example = "HDG KLM123 270 L"}),
   declare<&commands::altitude>({
     .verb = "ALT", .aliases = {"ALTITUDE"}, .group = "Autopilot",

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "adm/atmosphere.h"
 #include "adm/dynamics/derived_state.h"
 #include "core/units.h"
 
@@ -37,6 +38,11 @@ dis::EntityFrame frame_of(const Flight& f, const dynamics::Environment& env,
   const double k = ctx.rate_scale;
   dis::EntityFrame frame;
   frame.position = x.position;
+  // The model flies pressure altitude; the ESPDU carries the geometric height (above the
+  // ellipsoid, taken as mean sea level) on the day's ISA offset, from the aircraft's runway as
+  // the altimeter datum (its wheels on the runway sit at the elevation) or sea level.
+  frame.position.h_m =
+      atmosphere::geometric_height_m(x.position.h_m, env.dT_K, ac.runway_elevation_m());
   frame.v_ned_mps = k * d.v_ned_mps;
   // Linear acceleration for the second-order DR algorithms: the turn's centripetal term
   // (track rate times ground speed, to the right of the track) is the dominant one.

@@ -6,6 +6,7 @@
 
 #include "adm/navigation/magnetic.h"
 #include "adm/performance/performance.h"
+#include "core/error.h"
 #include "core/units.h"
 
 namespace tgf::server::commands {
@@ -36,14 +37,22 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
   const auto& pos = f->aircraft.state().position;
   const double var = ctx.airspace.variation_rad({pos.lat_rad, pos.lon_rad});
   const double psi = nav::magnetic_to_true_rad(c.hdg_rad, var);
-  f->aircraft.command_heading(psi, turn_of(c.turn));
+  const FlightPhase before = f->aircraft.phase();
+  const bool cleared_ils = f->aircraft.ils_armed() || before == FlightPhase::approach ||
+                           before == FlightPhase::flare;
+  try {
+    f->aircraft.command_heading(psi, turn_of(c.turn));
+  } catch (const Error& e) {
+    return Reply::error(ErrorCode::rejected, e.what());
+  }
   f->guidance.manager().hold_heading(psi, turn_of(c.turn));  // leaves the route
+  if (cleared_ils) f->guidance.set_localizer(std::nullopt);   // the vector ends the approach
   // Before 400 ft the aircraft holds the runway course (aircraft.h): fly the heading after that.
   const FlightPhase p = f->aircraft.phase();
   const bool departing = p == FlightPhase::parked || p == FlightPhase::takeoff_roll ||
                          p == FlightPhase::rotation || p == FlightPhase::initial_climb;
   if (departing) f->heading_after_takeoff = f->aircraft.targets().lateral;
-  char b[96];
+  char b[160];
   std::snprintf(b, sizeof b, "%s heading %03.0f%s%s", c.callsign.c_str(), rad_to_deg(c.hdg_rad),
                 c.turn == TurnDirection::left    ? " left"
                 : c.turn == TurnDirection::right ? " right"
@@ -54,6 +63,10 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
                   rad_to_deg(psi));
   if (departing)
     std::snprintf(b + std::strlen(b), sizeof b - std::strlen(b), " after take-off (from 400 ft)");
+  if (cleared_ils)
+    std::snprintf(b + std::strlen(b), sizeof b - std::strlen(b),
+                  ", ILS approach cancelled, maintaining %.0f ft",
+                  m_to_ft(f->aircraft.targets().h_m));
   return Reply::success(b);
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "adm/atmosphere.h"
 #include "core/units.h"
 #include "dis/iff_pdu.h"
 #include "server_process_support.h"
@@ -201,7 +202,9 @@ TEST_F(Protocol, JsonFormat) {
   const auto v = *rig_.dis.latest("JS1");
   EXPECT_NEAR(d.at("lat_deg").get<double>(), v.lat_deg, 1e-6);
   EXPECT_NEAR(d.at("lon_deg").get<double>(), v.lon_deg, 1e-6);
-  EXPECT_NEAR(units::ft_to_m(d.at("alt_ft").get<double>()), v.h_m, 0.01);
+  // POS gives the pressure altitude, the ESPDU the geometric height of it (ISA here).
+  EXPECT_NEAR(atmosphere::geometric_height_m(units::ft_to_m(d.at("alt_ft").get<double>()), 0.0),
+              v.h_m, 0.01);
   EXPECT_NEAR(angle_diff_deg(d.at("heading_deg").get<double>(), v.heading_deg), 0.0, 1e-3);
 
   const auto err = parse("POS NOPE");

@@ -6,12 +6,15 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <thread>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 
+#include "adm/atmosphere.h"
+#include "core/earth.h"
 #include "dis/appearance.h"
 #include "dis/entity_state_pdu.h"
 #include "tests/server/flight_support.h"
@@ -140,6 +143,54 @@ TEST_F(DisOutputTest, DeactivateAllSendsEveryCopyRoundByRoundIncludingPendingOne
     EXPECT_EQ(got[2 + k].entity_id.entity, 21 + k % 5) << k;
     EXPECT_TRUE(dis::AirAppearance::decode(got[2 + k].appearance).deactivated) << k;
   }
+}
+
+// Independent reference for the geometric height: the hypsometric equation integrated
+// numerically from the sea-level standard pressure up to the pressure of h (ISA in pressure
+// altitude, T = T_ISA + dT; BADA 3 section 3.1), with gravity falling as (r/(r+z))^2 (Doc 7488).
+double hypsometric_height_m(double h_m, double dT_K) {
+  constexpr double r = 6356766.0, R = 287.05287, g0 = 9.80665;
+  const int n = 20000;
+  double z = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double hm = (i + 0.5) * h_m / n;  // pressure-altitude midpoint of the slice
+    const double T = atmosphere::conditions(hm, dT_K).T_K;
+    const double dlnp = std::log(atmosphere::pressure(i * h_m / n) /
+                                 atmosphere::pressure((i + 1) * h_m / n));
+    const double g = g0 * (r / (r + z)) * (r / (r + z));
+    z += R * T / g * dlnp;
+  }
+  return z;
+}
+
+// Issue 10: the ESPDU location is the real height on a non-standard day (about 720 ft above a
+// pressure altitude of 10,000 ft at ISA +20 K: the "4 % per 10 K" altimeter rule), IFF Mode C
+// keeps the pressure altitude.
+TEST_F(DisOutputTest, EspduHeightIsGeometricOnAHotDayModeCStaysPressureAltitude) {
+  DisOutput out(to_receiver(true), 1);
+  dynamics::Environment hot{nullptr, 20.0};
+  auto a = test::cruising_a320(traffic, "HOT1", 31, hot);
+  const double hp = a->aircraft.state().position.h_m;
+  const dis::EntityFrame f = frame_of(*a, hot, {});
+  EXPECT_DOUBLE_EQ(f.pressure_alt_m, hp);  // Mode C
+  out.reserve(1);
+  out.encode(0, *a, hot, {}, 0.0, 0.0);
+  out.send();
+  const auto got = receiver.espdus(1);
+  ASSERT_EQ(got.size(), 1u);
+  const earth::Geodetic g = earth::reverse(
+      Eigen::Vector3d(got[0].p_ecef_m.x, got[0].p_ecef_m.y, got[0].p_ecef_m.z));
+  const double ref = hypsometric_height_m(hp, 20.0);
+  EXPECT_NEAR(g.h_m, ref, 0.5);
+  EXPECT_GT(g.h_m - hp, 0.06 * hp);  // FL240 at ISA +20: about 8 % higher than pressure altitude
+  // A cold day puts the aircraft below its pressure altitude; ISA leaves only the small
+  // geopotential-to-geometric term.
+  EXPECT_NEAR(frame_of(*a, {nullptr, -20.0}, {}).position.h_m, hypsometric_height_m(hp, -20.0), 0.5);
+  EXPECT_LT(frame_of(*a, {nullptr, -20.0}, {}).position.h_m, hp);
+  EXPECT_NEAR(frame_of(*a, env, {}).position.h_m, hypsometric_height_m(hp, 0.0), 0.5);
+  // At 10,000 ft (pressure) and ISA +20 about 720 ft high (independent check of the closed form).
+  EXPECT_NEAR(units::m_to_ft(atmosphere::geometric_height_m(units::ft_to_m(10000), 20.0)) - 10000,
+              units::m_to_ft(hypsometric_height_m(units::ft_to_m(10000), 20.0)) - 10000, 2.0);
 }
 
 TEST_F(DisOutputTest, DisabledOutputSendsNothing) {

@@ -127,5 +127,38 @@ TEST_F(IlsCommands, AnAltitudeOnTheGlideSlopeGoesAround) {
   EXPECT_NEAR(m_to_ft(f->aircraft.targets().h_m), 4000.0, 1e-6);
 }
 
+// HDG on the glide slope is a vector-off (issue 10): the reply says the approach is
+// cancelled, the localizer leaves the guidance, the aircraft levels and flies the heading (the
+// shipped nav data give KJFK a variation, so 120 magnetic is about 107 true).
+TEST_F(IlsCommands, AHeadingOnTheGlideSlopeBreaksOffLocalizerAndGlideSlope) {
+  ASSERT_TRUE(run("ILS ARR1 KJFK/04L").ok);
+  const Flight* f = flight("ARR1");
+  ASSERT_NE(f, nullptr);
+  for (int i = 0; i < 4000; ++i) {
+    sim->tick();
+    if (f->aircraft.phase() == FlightPhase::approach &&
+        f->aircraft.state().position.h_m < ft_to_m(1500))
+      break;
+  }
+  ASSERT_EQ(f->aircraft.phase(), FlightPhase::approach);
+  const double h0 = f->aircraft.state().position.h_m;
+  const Reply r = run("HDG ARR1 120");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_NE(r.message.find("ILS approach cancelled, maintaining"), std::string::npos)
+      << r.message;
+  EXPECT_EQ(f->aircraft.phase(), FlightPhase::airborne);
+  EXPECT_FALSE(f->aircraft.ils_armed());
+  EXPECT_FALSE(f->guidance.localizer().has_value());
+  const double psi = f->aircraft.targets().lateral.psi_d_rad;
+  for (int i = 0; i < 1800; ++i) {  // 3 min at 0.1 s
+    sim->tick();
+    EXPECT_EQ(f->aircraft.phase(), FlightPhase::airborne);
+  }
+  EXPECT_NEAR(m_to_ft(f->aircraft.state().position.h_m), m_to_ft(h0), 100.0);
+  EXPECT_NEAR(units::rad_to_deg(units::wrap_pi(f->aircraft.state().psi_rad - psi)), 0.0, 2.0);
+  EXPECT_EQ(f->guidance.manager().status().mode, guidance::GuidanceMode::heading_hold);
+  EXPECT_EQ(sim->aircraft_count(), 1u);  // no landing
+}
+
 }  // namespace
 }  // namespace tgf::server

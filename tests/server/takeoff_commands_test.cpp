@@ -256,6 +256,9 @@ TEST_F(Departure, DisFrameShowsGearAndWeightOnWheelsOnTheRunwayThenNeither) {
   EXPECT_NEAR(parked.position.h_m, ft_to_m(13.0), 1e-9);  // wheels on the runway
   EXPECT_NEAR(parked.attitude.pitch_rad, 0.0, 1e-12);     // level on its wheels
   EXPECT_NEAR(parked.pressure_alt_m, ft_to_m(13.0), 1e-9);
+  // On a hot day the wheels still sit on the runway (its elevation is the altimeter datum).
+  const dynamics::Environment hot{nullptr, 20.0};
+  EXPECT_NEAR(frame_of(f, hot, {}).position.h_m, ft_to_m(13.0), 1e-9);
   ASSERT_TRUE(p.run("TAKEOFF DAL12").ok);
   fly_until_airborne(f);
   fly(1.0);
