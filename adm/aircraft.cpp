@@ -343,7 +343,7 @@ dynamics::StepStatus Aircraft::step(const dynamics::Environment& env) noexcept {
   control::LongitudinalInputs in = measure(env, c, lon_.cl_prev);
   if (go_around_ && departure_)
     in.thrust_max_N *= g.c_th_to;  // go-around thrust until the flaps are clean [PROPOSED]
-  else if (departure_)  // V§10.A.4: 90 % of the take-off (maximum) thrust until clean
+  else if (departure_)             // V§10.A.4: 90 % of the take-off (maximum) thrust until clean
     in.thrust_max_N *= control::terminal::kClimbOutThrustShare * g.c_th_to;
 
   const control::LongitudinalTarget lt{h_c, spd.unit, spd.value,
@@ -499,8 +499,9 @@ dynamics::StepStatus Aircraft::initial_climb_step(const dynamics::Environment& e
   // It ramps there from V_R (seed 12.11.1: "special ramping of the speed input", climb and
   // acceleration together); a step would trade the lift-off's climb for speed.
   const double v_climb_out = v_r_mps_ + control::terminal::kInitialClimbSpeedIncrement_mps;
-  lon_.speed_desired = std::clamp(
-      lon_.speed_desired + control::terminal::kInitialClimbSpeedRamp_mps2 * dt, v_r_mps_, v_climb_out);
+  lon_.speed_desired =
+      std::clamp(lon_.speed_desired + control::terminal::kInitialClimbSpeedRamp_mps2 * dt, v_r_mps_,
+                 v_climb_out);
   const control::Region prev = lon_.region;
   const double cl_law = control::lift_coefficient_law(model_->gains(), control::Region::liftoff,
                                                       prev, 0.0, m, control::SpeedUnit::cas, dt,
@@ -531,8 +532,19 @@ dynamics::StepStatus Aircraft::initial_climb_step(const dynamics::Environment& e
   uc.gear_down = gear_down_;
   uc.thrust_mode = perf::ThrustMode::climb;
   const dynamics::StepStatus st = model_->integrator().step(env, uc, x_);
-  report_ = {control::Region::liftoff, control::SpeedUnit::cas, v_climb_out, u.cl, u.thrust_N, 0.0,
-             phi_des, in.thrust_max_N, in.thrust_idle_N, 0.0, st, uc.config, gear_down_};
+  report_ = {control::Region::liftoff,
+             control::SpeedUnit::cas,
+             v_climb_out,
+             u.cl,
+             u.thrust_N,
+             0.0,
+             phi_des,
+             in.thrust_max_N,
+             in.thrust_idle_N,
+             0.0,
+             st,
+             uc.config,
+             gear_down_};
   if (x_.position.h_m - runway_elevation_m_ >= control::terminal::kInitialClimbHeight_m) {
     // 400 ft: gear up (10.1.5), the plane toward the cleared altitude on the climb schedule.
     flight_phase_ = FlightPhase::airborne;

@@ -39,8 +39,8 @@
 /// one setting at a time (10.1.2, flap_schedule.h), accelerating to retract them, until clean.
 /// Take-off thrust is BADA's C_th,TO x maximum climb thrust (5.47). The TO/LD bank limits
 /// apply in Region 14 and in flight below H_max,TO (400 ft) above the runway elevation (above
-/// sea level for an aircraft created in flight). Until phase() == airborne the lateral target is the
-/// runway course (a heading set earlier is replaced): the caller engages a route or heading
+/// sea level for an aircraft created in flight). Until phase() == airborne the lateral target is
+/// the runway course (a heading set earlier is replaced): the caller engages a route or heading
 /// (set_lateral / RouteGuidance) once the aircraft is airborne.
 /// ILS approach and landing (seed 5.2.3 Regions 9-11, 10.1.1, 10.1.4-10.1.6, 12.11.2;
 /// control/landing.h): command_ils() clears the aircraft for the approach and landing on a
@@ -56,9 +56,9 @@
 /// and the gear down past the outer marker (10.1.5) or in the landing configuration. Phase
 /// flare, Region 10, from the flare height (control::flare_height_m: the seed's quadratic
 /// tangent to the aircraft's glide path, started where it touches down at the aiming point,
-/// at most 100 ft), on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11: C_L 0, idle,
-/// spoiler, wheel brakes 0.3 W along the runway course, until rollout_finished() (5.55: the
-/// caller removes the aircraft). set_glide_slope_error() is the navigation seam (the ILS
+/// at most 100 ft), on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11:
+/// C_L 0, idle, spoiler, wheel brakes 0.3 W along the runway course, until rollout_finished()
+/// (5.55: the caller removes the aircraft). set_glide_slope_error() is the navigation seam (the ILS
 /// glide-slope error of nav/ils_error.h, fed by RouteGuidance). The lateral target stays the
 /// caller's (RouteGuidance flies the localizer) until the rollout.
 /// command_go_around() (or an altitude command on the glide slope, which is its missed-approach
@@ -328,7 +328,7 @@ class Aircraft {
   bool go_around_ = false;  ///< missed approach: go-around thrust until the flaps are clean
   double gs_error_m_ = 0.0;
   double v_ld_mps_ = 0.0;
-  double flare_h_m_ = 0.0;     ///< flare height H_f (control::flare_height_m), fixed at capture
+  double flare_h_m_ = 0.0;       ///< flare height H_f, fixed where the flare starts
   double flare_rate_mps_ = 0.0;  ///< the glide-path rate V_G tan(gamma) the flare starts from
   double device_timer_s_ = 0.0;  ///< time since the last flap step on the approach
   Touchdown touchdown_;

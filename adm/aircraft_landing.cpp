@@ -213,9 +213,12 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
   // speed commanded on the slope down to the stabilised height, V_LD in the flare. The schedule
   // never raises the desired speed after capture: it only brings it down to V_LD.
   double v_target = control::approach_schedule_cas_mps(t, g, std::max(0.0, H), x_.mass_kg);
-  const bool commanded = targets_.speed.kind == SpeedCommand::cas && H > terminal::kStabilisedHeight_m;
-  if (commanded) v_target = targets_.speed.cas_mps;
-  else v_target = std::min(v_target, lon_.speed_desired);
+  const bool commanded =
+      targets_.speed.kind == SpeedCommand::cas && H > terminal::kStabilisedHeight_m;
+  if (commanded)
+    v_target = targets_.speed.cas_mps;
+  else
+    v_target = std::min(v_target, lon_.speed_desired);
   if (flare) v_target = v_ld_mps_;
   device_timer_s_ += dt;
   if (flaps_ < control::kFlapSettings - 1) {
@@ -223,8 +226,8 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
     // (Tables 10.1/10.2: never above its limit speed); else it uses the speed brakes.
     const double next_limit = fs.limit_cas_mps[flaps_ + 1] - terminal::kLimitSpeedMargin_mps;
     const bool below_limit = cas <= next_limit;
-    const bool want = control::scheduled_flaps(cas, fs) > flaps_ ||
-                      (gate && below_limit) || (urgent && below_limit && v_target <= next_limit);
+    const bool want = control::scheduled_flaps(cas, fs) > flaps_ || (gate && below_limit) ||
+                      (urgent && below_limit && v_target <= next_limit);
     if (want && device_timer_s_ >= terminal::kFlapStepInterval_s) {
       ++flaps_;
       device_timer_s_ = 0.0;
@@ -242,8 +245,8 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
 
   // Inside the flown configuration's speeds: its minimum speed, and its limit speed (less a
   // margin so the speed law's overshoot stays below it).
-  v_target = std::max(vmin[flaps_],
-                      std::min(v_target, fs.limit_cas_mps[flaps_] - terminal::kLimitSpeedMargin_mps));
+  v_target = std::max(
+      vmin[flaps_], std::min(v_target, fs.limit_cas_mps[flaps_] - terminal::kLimitSpeedMargin_mps));
   const double ramp = terminal::kApproachSpeedRamp_mps2 * dt;
   lon_.speed_desired = std::clamp(v_target, lon_.speed_desired - ramp, lon_.speed_desired + ramp);
 

@@ -38,8 +38,8 @@ double flare_rate_mps(double height_m);
 double flare_rate_mps(double height_m, double flare_height_m, double glide_rate_mps,
                       double touchdown_rate_mps = terminal::kFlareTouchdownRate_mps);
 /// Where Region 10 begins [PROPOSED]. From H_f the law above covers (H_f / tan gamma) G along
-/// the runway, G = atanh(a) / a, a = sqrt(1 - c0 / r_gs) (c0 = kFlareTouchdownRate); the glide path meets the runway
-/// TCH / tan gamma past the threshold, so the wheels touch down at
+/// the runway, G = atanh(a) / a, a = sqrt(1 - c0 / r_gs) (c0 = kFlareTouchdownRate); the glide path
+/// meets the runway TCH / tan gamma past the threshold, so the wheels touch down at
 ///   x_td = TCH / tan gamma + (H_f / tan gamma)(G - 1).
 /// H_f puts x_td at kTouchdownAim (at least kMinFlareFloat past the glide path's runway point),
 /// within [kMinFlareHeight, 100 ft]. The seed's flare from 100 ft at 126 kt floats to about

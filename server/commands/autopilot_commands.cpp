@@ -38,15 +38,15 @@ Reply heading(const SetHeading& c, SimulationContext& ctx) {
   const double var = ctx.airspace.variation_rad({pos.lat_rad, pos.lon_rad});
   const double psi = nav::magnetic_to_true_rad(c.hdg_rad, var);
   const FlightPhase before = f->aircraft.phase();
-  const bool cleared_ils = f->aircraft.ils_armed() || before == FlightPhase::approach ||
-                           before == FlightPhase::flare;
+  const bool cleared_ils =
+      f->aircraft.ils_armed() || before == FlightPhase::approach || before == FlightPhase::flare;
   try {
     f->aircraft.command_heading(psi, turn_of(c.turn));
   } catch (const Error& e) {
     return Reply::error(ErrorCode::rejected, e.what());
   }
   f->guidance.manager().hold_heading(psi, turn_of(c.turn));  // leaves the route
-  if (cleared_ils) f->guidance.set_localizer(std::nullopt);   // the vector ends the approach
+  if (cleared_ils) f->guidance.set_localizer(std::nullopt);  // the vector ends the approach
   // Before 400 ft the aircraft holds the runway course (aircraft.h): fly the heading after that.
   const FlightPhase p = f->aircraft.phase();
   const bool departing = p == FlightPhase::parked || p == FlightPhase::takeoff_roll ||

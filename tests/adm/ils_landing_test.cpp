@@ -95,7 +95,7 @@ struct LandingRun {
   int dev_reversals = 0;           ///< sign changes of d|dev|/dt beyond 3 ft (monotone check)
   double config_set_agl_m = -1;    ///< height where gear down + landing flaps were first set
   double threshold_cas_mps = 0, v_ld_mps = 0;
-  double threshold_agl_m = -1;     ///< height over the threshold
+  double threshold_agl_m = -1;  ///< height over the threshold
   Touchdown td;
   double removal_past_threshold_m = -1;
   double stop_past_threshold_m = -1;
@@ -145,8 +145,8 @@ LandingRun land(Arrival& a) {
         atmosphere::tas_to_cas(ac.state().tas_mps, ac.state().position.h_m, a.env.dT_K);
     if (!ac.on_ground()) {
       const int flown = control::flap_setting(ac.last_step().config);
-      r.worst_over_limit_mps = std::max(r.worst_over_limit_mps,
-                                        cas_now - limits.limit_cas_mps[flown]);
+      r.worst_over_limit_mps =
+          std::max(r.worst_over_limit_mps, cas_now - limits.limit_cas_mps[flown]);
     }
     if (t_capture >= 0 && !ac.on_ground()) {
       min_since_capture = std::min(min_since_capture, cas_now);
@@ -195,17 +195,16 @@ LandingRun land(Arrival& a) {
   }
   (void)prev_abs;
   r.v_ld_mps = ac.landing_speed_cas_mps();
-  std::printf("%s: capture %.1f nm, worst GS dev after 60 s %.1f ft, %d reversals, gear+LD at "
-              "%.0f ft, CAS - V_lim <= %.1f kt, rise after capture %.1f kt, threshold %.1f kt "
-              "(V_LD %.1f), touchdown %.0f m sink %.2f ft/s at %.1f kt, lateral %.1f m, removal "
-              "%.0f m, stop %.0f m; %s\n",
-              ac.model().type().code.c_str(), r.capture_d_m / 1852.0,
-              m_to_ft(r.worst_dev_after_60s_m), r.dev_reversals, m_to_ft(r.config_set_agl_m),
-              mps_to_kt(r.worst_over_limit_mps), mps_to_kt(r.worst_rise_mps),
-              mps_to_kt(r.threshold_cas_mps), mps_to_kt(r.v_ld_mps),
-              r.td.distance_past_threshold_m, m_to_ft(r.td.sink_rate_mps),
-              mps_to_kt(r.td.cas_mps), r.worst_lateral_m, r.removal_past_threshold_m,
-              r.stop_past_threshold_m, r.phases.c_str());
+  std::printf(
+      "%s: capture %.1f nm, worst GS dev after 60 s %.1f ft, %d reversals, gear+LD at "
+      "%.0f ft, CAS - V_lim <= %.1f kt, rise after capture %.1f kt, threshold %.1f kt "
+      "(V_LD %.1f), touchdown %.0f m sink %.2f ft/s at %.1f kt, lateral %.1f m, removal "
+      "%.0f m, stop %.0f m; %s\n",
+      ac.model().type().code.c_str(), r.capture_d_m / 1852.0, m_to_ft(r.worst_dev_after_60s_m),
+      r.dev_reversals, m_to_ft(r.config_set_agl_m), mps_to_kt(r.worst_over_limit_mps),
+      mps_to_kt(r.worst_rise_mps), mps_to_kt(r.threshold_cas_mps), mps_to_kt(r.v_ld_mps),
+      r.td.distance_past_threshold_m, m_to_ft(r.td.sink_rate_mps), mps_to_kt(r.td.cas_mps),
+      r.worst_lateral_m, r.removal_past_threshold_m, r.stop_past_threshold_m, r.phases.c_str());
   return r;
 }
 
@@ -403,9 +402,7 @@ TEST(IlsCommands, HeadingOnTheApproachBreaksItOff) {
   Arrival a(t, m, 0.0, 0.0, ft_to_m(2500), cas);
   for (int i = 0; i < 4000; ++i) {
     a.tick();
-    if (a.ac.phase() == FlightPhase::approach &&
-        a.ac.state().position.h_m < ft_to_m(1500))
-      break;
+    if (a.ac.phase() == FlightPhase::approach && a.ac.state().position.h_m < ft_to_m(1500)) break;
   }
   ASSERT_EQ(a.ac.phase(), FlightPhase::approach);
   const double h0 = a.ac.state().position.h_m;
@@ -487,9 +484,10 @@ TEST(FlareLaw, SeedCoefficientsAndTouchdownAim) {
   // The seed's flare from 100 ft at its design speed (126 kt) floats to about 850 m, the far
   // edge of the touchdown zone (the observation): the closed form against integration.
   const double v126 = units::ft_to_m(11.0) / std::tan(gs);
-  const double x_seed = tch / std::tan(gs) +
-                        integrated_flare_distance_m(v126, ft_to_m(100.0), ft_to_m(11.0), ft_to_m(1.0)) -
-                        ft_to_m(100.0) / std::tan(gs);
+  const double x_seed =
+      tch / std::tan(gs) +
+      integrated_flare_distance_m(v126, ft_to_m(100.0), ft_to_m(11.0), ft_to_m(1.0)) -
+      ft_to_m(100.0) / std::tan(gs);
   EXPECT_GT(x_seed, 800.0);
   const double x_100 = tch / std::tan(gs) +
                        integrated_flare_distance_m(v126, ft_to_m(100.0), ft_to_m(11.0)) -
@@ -503,7 +501,8 @@ TEST(FlareLaw, SeedCoefficientsAndTouchdownAim) {
     const double hf = control::flare_height_m(vg, gs, tch);
     EXPECT_GE(m_to_ft(hf), 15.0 - 1e-9);
     EXPECT_LE(m_to_ft(hf), 100.0 + 1e-9);
-    const double x = tch / std::tan(gs) + integrated_flare_distance_m(vg, hf, r) - hf / std::tan(gs);
+    const double x =
+        tch / std::tan(gs) + integrated_flare_distance_m(vg, hf, r) - hf / std::tan(gs);
     if (m_to_ft(hf) < 100.0 - 1e-6) {
       EXPECT_NEAR(x, control::terminal::kTouchdownAim_m, 3.0);
     }

@@ -34,7 +34,7 @@ struct TakeoffRun {
   bool flaps_in_order = true;
   bool clean = false;
   double reached_s = -1;      ///< time to the cleared altitude (within 100 ft)
-  double min_cas_airborne_mps = 1e9;  ///< lowest CAS from lift-off until the flaps are clean
+  double min_cas_airborne_mps = 1e9;    ///< lowest CAS from lift-off until the flaps are clean
   bool retract_as_speed_builds = true;  ///< each flap step up at a higher CAS than the last
   std::string phases;         ///< the phase sequence, space separated
 };
@@ -88,22 +88,26 @@ TakeoffRun take_off(const perf::AircraftType& t, double mass_kg, double elevatio
     if (airborne && (f > 0 || ac.gear_down()))
       r.min_cas_airborne_mps = std::min(r.min_cas_airborne_mps, cas);
     if (std::getenv("TGF_TO_TRACE") && i % 4 == 0)
-      std::printf("t %.0f %s H %.0f ft cas %.1f vdes %.1f cfg %d gear %d T %.0f region %d cl %.3f gam %.1f\n",
-                  (i + 1) * kDt_s, to_string(ac.phase()), m_to_ft(x.position.h_m - elevation_m),
-                  mps_to_kt(cas), mps_to_kt(ac.last_step().speed_target), f, ac.gear_down(),
-                  ac.last_step().thrust_N, static_cast<int>(ac.last_step().region), ac.last_step().cl, units::rad_to_deg(x.gamma_rad));
+      std::printf(
+          "t %.0f %s H %.0f ft cas %.1f vdes %.1f cfg %d gear %d T %.0f region %d cl %.3f gam "
+          "%.1f\n",
+          (i + 1) * kDt_s, to_string(ac.phase()), m_to_ft(x.position.h_m - elevation_m),
+          mps_to_kt(cas), mps_to_kt(ac.last_step().speed_target), f, ac.gear_down(),
+          ac.last_step().thrust_N, static_cast<int>(ac.last_step().region), ac.last_step().cl,
+          units::rad_to_deg(x.gamma_rad));
     if (airborne && r.reached_s < 0) {
       r.worst_sink_mps = std::min(r.worst_sink_mps, x.tas_mps * std::sin(x.gamma_rad));
       if (std::abs(x.position.h_m - cleared) < ft_to_m(100)) r.reached_s = (i + 1) * kDt_s;
     }
   }
   r.clean = ac.config() == perf::Config::clean && !ac.gear_down();
-  std::printf("%s m=%.0f kg elev=%.0f ft dT=%.0f: V_R %.1f kt, lift-off %.1f kt after %.0f m, "
-              "gear up at %.0f ft, worst sink %.2f m/s, lowest CAS in flight %.1f kt, cleared "
-              "altitude after %.0f s; %s\n",
-              t.code.c_str(), mass_kg, m_to_ft(elevation_m), dT_K, mps_to_kt(r.v_r_mps),
-              mps_to_kt(r.liftoff_cas_mps), r.roll_m, m_to_ft(r.gear_up_agl_m), r.worst_sink_mps,
-              mps_to_kt(r.min_cas_airborne_mps), r.reached_s, r.phases.c_str());
+  std::printf(
+      "%s m=%.0f kg elev=%.0f ft dT=%.0f: V_R %.1f kt, lift-off %.1f kt after %.0f m, "
+      "gear up at %.0f ft, worst sink %.2f m/s, lowest CAS in flight %.1f kt, cleared "
+      "altitude after %.0f s; %s\n",
+      t.code.c_str(), mass_kg, m_to_ft(elevation_m), dT_K, mps_to_kt(r.v_r_mps),
+      mps_to_kt(r.liftoff_cas_mps), r.roll_m, m_to_ft(r.gear_up_agl_m), r.worst_sink_mps,
+      mps_to_kt(r.min_cas_airborne_mps), r.reached_s, r.phases.c_str());
   return r;
 }
 

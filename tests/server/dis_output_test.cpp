@@ -155,8 +155,8 @@ double hypsometric_height_m(double h_m, double dT_K) {
   for (int i = 0; i < n; ++i) {
     const double hm = (i + 0.5) * h_m / n;  // pressure-altitude midpoint of the slice
     const double T = atmosphere::conditions(hm, dT_K).T_K;
-    const double dlnp = std::log(atmosphere::pressure(i * h_m / n) /
-                                 atmosphere::pressure((i + 1) * h_m / n));
+    const double dlnp =
+        std::log(atmosphere::pressure(i * h_m / n) / atmosphere::pressure((i + 1) * h_m / n));
     const double g = g0 * (r / (r + z)) * (r / (r + z));
     z += R * T / g * dlnp;
   }
@@ -178,14 +178,15 @@ TEST_F(DisOutputTest, EspduHeightIsGeometricOnAHotDayModeCStaysPressureAltitude)
   out.send();
   const auto got = receiver.espdus(1);
   ASSERT_EQ(got.size(), 1u);
-  const earth::Geodetic g = earth::reverse(
-      Eigen::Vector3d(got[0].p_ecef_m.x, got[0].p_ecef_m.y, got[0].p_ecef_m.z));
+  const earth::Geodetic g =
+      earth::reverse(Eigen::Vector3d(got[0].p_ecef_m.x, got[0].p_ecef_m.y, got[0].p_ecef_m.z));
   const double ref = hypsometric_height_m(hp, 20.0);
   EXPECT_NEAR(g.h_m, ref, 0.5);
   EXPECT_GT(g.h_m - hp, 0.06 * hp);  // FL240 at ISA +20: about 8 % higher than pressure altitude
   // A cold day puts the aircraft below its pressure altitude; ISA leaves only the small
   // geopotential-to-geometric term.
-  EXPECT_NEAR(frame_of(*a, {nullptr, -20.0}, {}).position.h_m, hypsometric_height_m(hp, -20.0), 0.5);
+  EXPECT_NEAR(frame_of(*a, {nullptr, -20.0}, {}).position.h_m, hypsometric_height_m(hp, -20.0),
+              0.5);
   EXPECT_LT(frame_of(*a, {nullptr, -20.0}, {}).position.h_m, hp);
   EXPECT_NEAR(frame_of(*a, env, {}).position.h_m, hypsometric_height_m(hp, 0.0), 0.5);
   // At 10,000 ft (pressure) and ISA +20 about 720 ft high (independent check of the closed form).

@@ -144,8 +144,7 @@ TEST_F(IlsCommands, AHeadingOnTheGlideSlopeBreaksOffLocalizerAndGlideSlope) {
   const double h0 = f->aircraft.state().position.h_m;
   const Reply r = run("HDG ARR1 120");
   ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_NE(r.message.find("ILS approach cancelled, maintaining"), std::string::npos)
-      << r.message;
+  EXPECT_NE(r.message.find("ILS approach cancelled, maintaining"), std::string::npos) << r.message;
   EXPECT_EQ(f->aircraft.phase(), FlightPhase::airborne);
   EXPECT_FALSE(f->aircraft.ils_armed());
   EXPECT_FALSE(f->guidance.localizer().has_value());
