@@ -613,7 +613,9 @@ std::string commands_markdown() {
       "Error codes: `UNKNOWN_VERB`, `BAD_ARG` (with the usage), `ARG_COUNT` (with the usage), "
       "`BAD_LINE` (bytes that are not text), `LINE_TOO_LONG`, `AUTH`, `BUSY` (queue full, "
       "nothing queued), `NOT_ALLOWED`, `UNKNOWN_CALLSIGN`, `UNKNOWN_TYPE`, `UNKNOWN_WAYPOINT`, "
-      "`DUPLICATE`, `REJECTED` (well formed but impossible), `INTERNAL`. "
+      "`DUPLICATE`, `REJECTED` (well formed but impossible), `WRONG_PARTITION` (the callsign "
+      "belongs to another `--partition` process, named in the message), `UNREACHABLE` "
+      "(tgf-router: a partition's server did not answer), `INTERNAL`. "
       "A command answered with ERR changed nothing.\n";
   std::string_view group, verb;
   for (const CommandSpec& c : kTable) {

@@ -13,10 +13,11 @@ namespace tgf::server {
 namespace {
 
 // Keys of the run-local settings (see journal_config.h); one ending in '.' or '_' is a prefix.
-constexpr std::array<std::string_view, 14> kRunLocal{
+// start-at: a replay follows its journal's clock, not the exercise's wall time.
+constexpr std::array<std::string_view, 15> kRunLocal{
     "threads",       "fast-time",      "duration",    "max_lag_s",     "dis.destination",
     "dis.broadcast", "dis.multicast_", "dis.listen_", "control.",      "control",
-    "logging.",      "trace.",         "journal",     "replay-journal"};
+    "logging.",      "trace.",         "journal",     "replay-journal", "start-at"};
 
 std::string absolute_path(const std::string& p) {
   if (p.empty()) return p;

@@ -30,6 +30,10 @@ std::string_view to_string(ErrorCode code) {
       return "DUPLICATE";
     case ErrorCode::rejected:
       return "REJECTED";
+    case ErrorCode::wrong_partition:
+      return "WRONG_PARTITION";
+    case ErrorCode::unreachable:
+      return "UNREACHABLE";
     case ErrorCode::internal:
       return "INTERNAL";
   }

@@ -32,6 +32,8 @@ enum class ErrorCode {
   unknown_waypoint,  ///< UNKNOWN_WAYPOINT: no waypoint with that name (handler)
   duplicate,         ///< DUPLICATE: an aircraft with that callsign exists (handler)
   rejected,          ///< REJECTED: well formed but impossible (above the ceiling...) (handler)
+  wrong_partition,   ///< WRONG_PARTITION: the callsign belongs to another --partition process
+  unreachable,       ///< UNREACHABLE: tgf-router could not reach a partition's server
   internal,          ///< INTERNAL: the handler failed unexpectedly; the command did nothing
 };
 

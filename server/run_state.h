@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "server/dis_output.h"
 #include "server/pacer.h"
@@ -57,6 +58,8 @@ struct RunState {
   /// Failed writes of the --trace CSV and the --record pcap (STATUS reports them).
   std::uint64_t trace_write_errors = 0, record_write_errors = 0;
   Clock::time_point start_wall, last_stats_wall;
+  /// --start-at: the shared wall time of t = 0 (STATUS reports the offset from it).
+  std::optional<std::chrono::system_clock::time_point> start_at;
   /// The control server's session counters for STATUS (null: no control socket).
   std::shared_ptr<const SessionStats> sessions;
 };

@@ -372,6 +372,21 @@ const std::array kSettings = std::to_array<Setting>({
      .shown_default = "off",
      .set = [](ServerConfig& c, const V& v) { c.replay_journal_file = str(v); },
      .get = [](const ServerConfig& c) { return c.replay_journal_file.string(); }},
+    {.name = "partition", .flag = "--partition", .value_name = "K/N", .type = T::text,
+     .help = "Fly share K of N of the scenario's callsigns (1 + FNV-1a-64(callsign) mod N) as "
+             "DIS site dis.site + K - 1; CRE of another share's callsign is refused "
+             "(docs/multi-host.md)",
+     .shown_default = "1/1 (everything)",
+     .set = [](ServerConfig& c, const V& v) { c.sim.partition = str(v); },
+     .get = [](const ServerConfig& c) { return c.sim.partition; }},
+    {.name = "start-at", .flag = "--start-at", .value_name = "UTC",
+     .type = T::text,
+     .help = "Wall time of simulated t = 0 shared by an exercise's processes "
+             "(2026-12-12T14:00:00Z or Unix seconds): waits for it, or catches up in fast time "
+             "when later (docs/multi-host.md)",
+     .shown_default = "at start",
+     .set = [](ServerConfig& c, const V& v) { c.sim.start_at = str(v); },
+     .get = [](const ServerConfig& c) { return c.sim.start_at; }},
 });
 
 std::string section_of(std::string_view yaml) {

@@ -12,6 +12,7 @@
 #include "server/command_text.h"
 #include "server/commands/vertical_report.h"
 #include "server/server_settings.h"
+#include "server/shared_clock.h"
 #include "server/state_digest.h"
 #include "dis/timestamp.h"
 
@@ -66,6 +67,23 @@ Simulation::Simulation(const SimulationConfig& config,
       dis_({.enabled = config.dis_enabled, .udp = config.udp, .record_path = config.record_path},
            pool_.size()),
       run_(pacer_config(config), Clock::now()) {
+  std::string why;
+  if (!config_.partition.empty() && !parse_partition(config_.partition, partition_, why))
+    throw Error("partition: " + why);
+  // One DIS site per partition, the application ID range left to the process (IEEE 1278.3
+  // practice: a unique site/application per simulation application of the exercise).
+  const unsigned site = config_.dis.site + partition_.index - 1;
+  if (site > 65534)
+    throw Error("partition " + partition_.text() + ": site " + std::to_string(config_.dis.site) +
+                " + " + std::to_string(partition_.index - 1) + " is above 65534");
+  config_.dis.site = static_cast<std::uint16_t>(site);
+  if (!config_.start_at.empty()) {
+    std::chrono::system_clock::time_point t;
+    if (!parse_start_at(config_.start_at, t, why)) throw Error("start-at: " + why);
+    if (config_.as_fast_as_possible)
+      throw Error("start-at with --fast-time: a shared clock needs a paced run");
+    start_at_ = run_.start_at = t;
+  }
   if (config_.dis_listen_port != 0) {
     listener_ = std::make_unique<ExerciseControlListener>(ExerciseControlListenerConfig{
         .address = config_.dis_listen_address,
@@ -115,8 +133,14 @@ void Simulation::load(const Scenario& scenario) {
   timeline_next_ = 0;
   source_ = "scenario";
   // Entries at t = 0 run now, so a scenario that cannot start fails at load with its line.
+  std::size_t others = 0;  // the aircraft of the other partitions
   while (timeline_next_ < timeline_.size() && timeline_[timeline_next_].time_s <= 0.0) {
     const auto& e = timeline_[timeline_next_++];
+    if (!owns(e.command)) {
+      others += std::holds_alternative<CreateAircraft>(e.command) ||
+                std::holds_alternative<CreateOnRunway>(e.command);
+      continue;
+    }
     const Reply r = apply(e.command);
     if (r.ok) continue;
     const std::string what = scenario_entry_where(scenario_name_, e) +
@@ -125,14 +149,19 @@ void Simulation::load(const Scenario& scenario) {
     spdlog::warn("scenario {} (not run; the load goes on as in BlueSky)", what);
   }
   source_ = "api";
-  spdlog::info("scenario '{}': {} aircraft, {} timed commands", scenario.name, traffic_.size(),
-               timeline_.size() - timeline_next_);
+  spdlog::info("scenario '{}': {} aircraft, {} timed commands{}", scenario.name, traffic_.size(),
+               timeline_.size() - timeline_next_,
+               partition_.count > 1 ? fmt::format(" (partition {}: {} aircraft of the scenario are "
+                                                  "the other partitions')",
+                                                  partition_.text(), others)
+                                    : std::string());
 }
 
 void Simulation::apply_due_scenario_commands() {
   while (timeline_next_ < timeline_.size() &&
          timeline_[timeline_next_].time_s <= run_.sim_time_s + 1e-9) {
     const auto& e = timeline_[timeline_next_++];
+    if (!owns(e.command)) continue;  // another partition's aircraft
     const Reply r = apply(e.command);
     if (!r.ok)
       spdlog::warn("scenario {}at t={:.2f}s: {} {}", scenario_entry_where(scenario_name_, e),
@@ -232,7 +261,7 @@ void Simulation::step_and_encode(std::size_t begin, std::size_t end, unsigned wo
       if (f.vertical.new_miss()) ++tallies_[worker].new_misses;
       f.engage_after_takeoff();
     }
-    dis_.encode(worker, f, env, tick_frame_, tick_dis_time_s_, tick_past_hour_s_);
+    if (publishing_) dis_.encode(worker, f, env, tick_frame_, tick_dis_time_s_, tick_past_hour_s_);
   }
 }
 
@@ -363,6 +392,7 @@ void Simulation::run() {
   auto& pacer = run_.pacer;
   pacer.reanchor(Clock::now());
   run_.start_wall = run_.last_stats_wall = Clock::now();
+  if (start_at_ && !replay_) join_shared_clock();  // a replay follows its journal's clock
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     if (config_.duration_s && run_.sim_time_s + 1e-9 >= *config_.duration_s) break;
     if (replay_) {
@@ -438,6 +468,60 @@ void Simulation::run() {
                run_.steps, traffic_.size());
 }
 
+void Simulation::join_shared_clock() {
+  const auto now = Clock::now();
+  const auto zero = now + std::chrono::duration_cast<Clock::duration>(
+                              *start_at_ - std::chrono::system_clock::now());
+  const double dt = config_.dt_s, speed = run_.pacer.speed();
+  const auto behind_s = [&] {
+    return std::chrono::duration<double>(Clock::now() - zero).count() * speed - run_.sim_time_s;
+  };
+  if (zero > now) {
+    spdlog::info("--start-at {}: t = 0 in {:.1f} s", utc_text(*start_at_),
+                 std::chrono::duration<double>(zero - now).count());
+  } else if (behind_s() >= dt) {
+    // A late start (a restart after a failure): the same scenario, seed and partition replayed
+    // from t = 0 reach the state the process would have now; nothing is published meanwhile,
+    // so receivers see the aircraft again only at their present state. Commands given to the
+    // failed process since t = 0 are not known here and are not repeated.
+    spdlog::info("--start-at {} was {:.1f} s ago: catching up from t={:.1f}s in fast time, no "
+                 "DIS until on the shared clock",
+                 utc_text(*start_at_), std::chrono::duration<double>(now - zero).count(),
+                 run_.sim_time_s);
+    publishing_ = false;
+    double last_gap = behind_s();
+    auto check = Clock::now();
+    while (!stop_requested_.load(std::memory_order_relaxed) && !run_.stopped() &&
+           behind_s() >= dt) {
+      if (config_.duration_s && run_.sim_time_s + 1e-9 >= *config_.duration_s) break;
+      tick();
+      if (Clock::now() - check < std::chrono::seconds(1)) continue;
+      // [PROPOSED] one wall second without gaining on the clock: this host cannot catch up.
+      if (behind_s() >= last_gap) {
+        spdlog::warn("catching up: not gaining on the shared clock ({:.1f} s behind); going on "
+                     "from t={:.1f}s behind it",
+                     behind_s(), run_.sim_time_s);
+        break;
+      }
+      last_gap = behind_s();
+      check = Clock::now();
+    }
+    publishing_ = true;
+    spdlog::info("caught up: t={:.1f}s after {:.1f} s of wall time; on the shared clock",
+                 run_.sim_time_s, std::chrono::duration<double>(Clock::now() - now).count());
+  }
+  // Tick k is due at t = 0's wall time + k dt / speed, on every process of the exercise; the
+  // relative DIS timestamps count from the shared t = 0 too.
+  run_.start_wall = zero;
+  const std::chrono::duration<double> done_s(static_cast<double>(run_.steps) * dt / speed);
+  run_.pacer.reanchor(zero + std::chrono::duration_cast<Clock::duration>(done_s));
+}
+
+bool Simulation::owns(const Command& command) const {
+  const std::string* callsign = command_callsign(command);
+  return !callsign || partition_.owns(*callsign);
+}
+
 SimulationContext Simulation::context() {
   return {.traffic = traffic_,
           .airspace = airspace_,
@@ -471,6 +555,14 @@ void Simulation::check_replay_end() {
 }
 
 Reply Simulation::apply(const Command& command) {
+  if (!owns(command)) {
+    const std::string& callsign = *command_callsign(command);
+    return Reply::error(ErrorCode::wrong_partition,
+                        callsign + " belongs to partition " +
+                            std::to_string(partition_of(callsign, partition_.count)) + "/" +
+                            std::to_string(partition_.count) + ", not to this one (" +
+                            partition_.text() + "): send it there or through tgf-router");
+  }
   const CommandSpec& spec = spec_of(command);
   if (spec.scope != Scope::simulation)
     return Reply::error(ErrorCode::not_allowed,

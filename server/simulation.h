@@ -48,6 +48,7 @@
 #include "server/scenario.h"
 #include "server/tick_stats.h"
 #include "server/output_error_log.h"
+#include "server/partition.h"
 #include "server/trace_writer.h"
 #include "server/traffic.h"
 #include "server/worker_pool.h"
@@ -80,6 +81,12 @@ struct SimulationConfig {
   std::size_t max_user_waypoints = nav::kDefaultMaxUserFixes;
   /// DIS entity types by ICAO designator (YAML, server/dis_entity_types.h), "" = generic only
   std::string dis_entity_types_file;
+  /// "K/N": fly only the callsigns of share K of N (partition.h) and publish as DIS site
+  /// dis.site + K - 1; "" or "1/1": everything (docs/multi-host.md).
+  std::string partition;
+  /// Wall time (UTC, "2026-12-12T14:00:00Z" or Unix seconds) of simulated t = 0, shared by
+  /// every process of an exercise; a later start catches up in fast time. "" = at start.
+  std::string start_at;
 };
 
 class Simulation final : public CommandHandler {
@@ -169,8 +176,16 @@ class Simulation final : public CommandHandler {
   void periodic_outputs(Clock::time_point now);
   /// Counts the trace's and the recording's write errors into run_ and logs them (rate-limited).
   void report_output_errors(Clock::time_point now);
+  /// --start-at: waits for the shared t = 0, or catches up to the shared clock in fast time
+  /// without publishing; then anchors the pacer and the DIS time on it (shared_clock.h).
+  void join_shared_clock();
+  /// Whether this process flies the command's aircraft (always for whole-simulation commands).
+  bool owns(const Command& command) const;
 
   SimulationConfig config_;
+  Partition partition_;
+  std::optional<std::chrono::system_clock::time_point> start_at_;
+  bool publishing_ = true;  ///< false while catching up: no DIS until on the shared clock
   Traffic traffic_;
   Airspace airspace_;
 

@@ -51,6 +51,8 @@ TOOL_RULES = {
     # data loader for the map
     "tools/scope": ("core", "adm", "dis", "tools/monitor", "tools/pilot"),
     "tools/replay": ("core", "dis"),                  # reads a pcap, sends its datagrams
+    # the server's parser, replies, session verbs and partition rule: the very protocol
+    "tools/router": ("core", "server"),
 }
 # (including folder, included folder, why): narrower rules inside a library.
 FORBIDDEN_PAIRS = (

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "core/units.h"
@@ -27,6 +28,18 @@ Reply status(const QueryStatus&, SimulationContext& ctx) {
                 static_cast<unsigned long long>(run.trace_write_errors),
                 static_cast<unsigned long long>(run.record_write_errors));
   std::string text = b;
+  std::optional<double> offset_s;
+  if (run.start_at) {
+    // How far this process's simulated time is from the shared clock's (--start-at): between
+    // -dt and 0 when in step (the time of the last tick); every process of the exercise shows
+    // the same value after a PAUSE or RATE given to all of them.
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now() - *run.start_at).count();
+    offset_s = run.sim_time_s - wall_s * run.pacer.speed();
+    char o[64];
+    std::snprintf(o, sizeof o, " clock_offset=%+.3fs", *offset_s);
+    text += o;
+  }
   nlohmann::json sessions;
   if (const SessionStats* ss = run.sessions.get()) {
     const auto n = [](const std::atomic<std::uint64_t>& a) {
@@ -64,6 +77,7 @@ Reply status(const QueryStatus&, SimulationContext& ctx) {
                             {"trace_errors", run.trace_write_errors},
                             {"record_errors", run.record_write_errors}});
   if (!sessions.is_null()) reply.data["sessions"] = std::move(sessions);
+  if (offset_s) reply.data["clock_offset_s"] = *offset_s;
   return reply;
 }
 

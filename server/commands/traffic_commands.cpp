@@ -25,10 +25,14 @@ std::uint16_t add_flight(std::unique_ptr<Flight> flight, SimulationContext& ctx)
   rule.enabled = ctx.airspace.speed_limit_250kt;
   flight->aircraft.set_speed_limit_rule(rule);
   flight->transponder.set_flight_id(flight->callsign);
-  // A Mode S address per flight: deterministic from the seed and the entity number (tgf has
-  // no registry of real 24-bit addresses; [PROPOSED] one visible rule).
-  flight->transponder.mode_s_address = static_cast<std::uint32_t>(
-      (ctx.seed * 2654435761u + flight->entity_number * 40503u) & 0xFFFFFFu);
+  // A Mode S address per flight: deterministic from the seed, the DIS site and the entity
+  // number (tgf has no registry of real 24-bit addresses; [PROPOSED] one visible rule). The
+  // site's low 8 bits above the 16-bit entity number times an odd factor: distinct across the
+  // sites of up to 256 partitions (site 1 gives the single-process addresses).
+  const std::uint64_t key =
+      ((ctx.dis_settings.site - 1u) & 0xFFu) * 65536u + flight->entity_number;
+  flight->transponder.mode_s_address =
+      static_cast<std::uint32_t>((ctx.seed * 2654435761u + key * 40503u) & 0xFFFFFFu);
   return ctx.traffic.add(std::move(flight)).entity_number;
 }
 
