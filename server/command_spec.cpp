@@ -428,8 +428,9 @@ constexpr std::array kTable = {
     .verb = "STATUS", .group = "Simulation",
     .help = "Report simulation time, rate, run state, aircraft count and tick statistics, "
             "the write errors of the trace and the pcap recording (trace_errors, "
-            "record_errors); with the control socket also its sessions (open/max, refused busy, "
-            "closed idle, closed by the write deadline, failed AUTHs). Answered within a few "
+            "record_errors); with --start-at the offset from the shared clock (clock_offset, "
+            "docs/multi-host.md); with the control socket also its sessions (open/max, refused "
+            "busy, closed idle, closed by the write deadline, failed AUTHs). Answered within a few "
             "tens of ms at any pace, as every command is.",
     .example = "STATUS"}),
   // --- session -------------------------------------------------------------------------------

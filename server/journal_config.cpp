@@ -13,11 +13,12 @@ namespace tgf::server {
 namespace {
 
 // Keys of the run-local settings (see journal_config.h); one ending in '.' or '_' is a prefix.
-// start-at: a replay follows its journal's clock, not the exercise's wall time.
-constexpr std::array<std::string_view, 15> kRunLocal{
+// start-at, join: a replay follows its journal's clock, not the exercise's.
+constexpr std::array<std::string_view, 16> kRunLocal{
     "threads",       "fast-time",      "duration",    "max_lag_s",     "dis.destination",
     "dis.broadcast", "dis.multicast_", "dis.listen_", "control.",      "control",
-    "logging.",      "trace.",         "journal",     "replay-journal", "start-at"};
+    "logging.",      "trace.",         "journal",     "replay-journal", "start-at",
+    "join"};
 
 std::string absolute_path(const std::string& p) {
   if (p.empty()) return p;

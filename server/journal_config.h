@@ -6,7 +6,7 @@
 /// change neither the state nor the bytes of the DIS PDUs: threads, pacing (fast-time,
 /// duration, max_lag_s), where the output goes (dis.destination, broadcast, multicast),
 /// exercise-control input (dis.listen_*), the control socket (control.*), logging.*, trace.*,
-/// the shared clock (start-at: the journal keeps the paced clock itself) and the journal flags
+/// the shared clock (start-at, join: the journal keeps the paced clock itself) and the journal flags
 /// themselves. Paths are recorded absolute, and each input file or folder
 /// also by content (file_fingerprint.h): a replay may find them elsewhere, not changed.
 

@@ -242,6 +242,7 @@ int main(int argc, char** argv) {
         config_file.empty() ? config_dir / "server.yaml" : std::filesystem::path(config_file), cfg);
     for (const auto& [setting, value] : given) setting->set(cfg, value);
     resolve_token(cfg, std::getenv("TGF_TOKEN"));
+    cfg.sim.join_token = cfg.control.session.token;  // the exercise's token, for --join
     if (cfg.scenario.empty()) cfg.scenario = config_dir / "scenarios" / "default.yaml";
     std::optional<Journal> replay;
     if (!cfg.replay_journal_file.empty()) replay = replay_configuration(cfg, given);

@@ -387,6 +387,12 @@ const std::array kSettings = std::to_array<Setting>({
      .shown_default = "at start",
      .set = [](ServerConfig& c, const V& v) { c.sim.start_at = str(v); },
      .get = [](const ServerConfig& c) { return c.sim.start_at; }},
+    {.name = "join", .flag = "--join", .value_name = "HOST:PORT", .type = T::endpoint,
+     .help = "With --start-at, a late start takes the exercise's time, pause and rate from this "
+             "running partition's control socket (STATUS), not from the wall clock alone",
+     .shown_default = "off",
+     .set = [](ServerConfig& c, const V& v) { c.sim.join = str(v); },
+     .get = [](const ServerConfig& c) { return c.sim.join; }},
 });
 
 std::string section_of(std::string_view yaml) {

@@ -11,6 +11,7 @@
 #include "server/command_spec.h"
 #include "server/command_text.h"
 #include "server/commands/vertical_report.h"
+#include "server/peer_status.h"
 #include "server/server_settings.h"
 #include "server/shared_clock.h"
 #include "server/state_digest.h"
@@ -473,10 +474,34 @@ void Simulation::join_shared_clock() {
   const auto zero = now + std::chrono::duration_cast<Clock::duration>(
                               *start_at_ - std::chrono::system_clock::now());
   const double dt = config_.dt_s, speed = run_.pacer.speed();
+  // With --join, the exercise's time is a running partition's: it knows the PAUSEs and RATEs
+  // the exercise went through, which the wall clock does not.
+  std::optional<PeerStatus> peer;
+  if (!config_.join.empty()) {
+    std::string host, why;
+    std::uint16_t port = 0;
+    split_endpoint(config_.join, host, port, why);
+    peer = query_peer_status(host, port, config_.join_token, std::chrono::seconds(2), why);
+    if (peer)
+      spdlog::info("--join {}: the exercise is at t={:.1f}s, {}, rate {:.2f}", config_.join,
+                   peer->time_s, peer->paused ? "paused" : "running", peer->rate);
+    else
+      spdlog::warn("--join {}: {}; following the wall clock (--start-at) alone", config_.join,
+                   why);
+  }
+  // A peer still waiting for t = 0 says nothing the wall clock does not.
+  if (peer && zero > now && peer->time_s < dt) peer.reset();
+  const auto asked = Clock::now();
   const auto behind_s = [&] {
-    return std::chrono::duration<double>(Clock::now() - zero).count() * speed - run_.sim_time_s;
+    const double exercise_s =
+        peer ? peer->time_s + (peer->paused ? 0.0
+                                            : std::chrono::duration<double>(Clock::now() - asked)
+                                                      .count() *
+                                                  peer->rate)
+             : std::chrono::duration<double>(Clock::now() - zero).count() * speed;
+    return exercise_s - run_.sim_time_s;
   };
-  if (zero > now) {
+  if (zero > now && !peer) {
     spdlog::info("--start-at {}: t = 0 in {:.1f} s", utc_text(*start_at_),
                  std::chrono::duration<double>(zero - now).count());
   } else if (behind_s() >= dt) {
@@ -513,6 +538,11 @@ void Simulation::join_shared_clock() {
   // Tick k is due at t = 0's wall time + k dt / speed, on every process of the exercise; the
   // relative DIS timestamps count from the shared t = 0 too.
   run_.start_wall = zero;
+  if (peer) {  // in step with the peer from now on, paused as it is
+    run_.paused = peer->paused;
+    run_.pacer.set_speed(peer->rate, Clock::now());
+    return;
+  }
   const std::chrono::duration<double> done_s(static_cast<double>(run_.steps) * dt / speed);
   run_.pacer.reanchor(zero + std::chrono::duration_cast<Clock::duration>(done_s));
 }

@@ -87,6 +87,9 @@ struct SimulationConfig {
   /// Wall time (UTC, "2026-12-12T14:00:00Z" or Unix seconds) of simulated t = 0, shared by
   /// every process of an exercise; a later start catches up in fast time. "" = at start.
   std::string start_at;
+  /// --join HOST:PORT: a running partition whose STATUS gives a late start the exercise's time,
+  /// pause and rate (peer_status.h); "" = the wall clock alone. join_token: its AUTH token.
+  std::string join, join_token;
 };
 
 class Simulation final : public CommandHandler {

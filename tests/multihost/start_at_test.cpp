@@ -121,6 +121,37 @@ TEST(StartAt, AnEarlyProcessWaitsForTheSharedZero) {
   EXPECT_GT(field(after, "clock_offset="), -1.0) << after;
 }
 
+TEST(StartAt, ARestartAfterAPauseTakesThePeersTimeWithJoin) {
+  TempDir dir;
+  DisReceiver a_dis, b_dis;
+  const auto zero = std::chrono::system_clock::now() + 2s;
+  ServerProcess a(server_args(dir, a_dis, unix_text(zero), (dir.path() / "a.csv").string()),
+                  dir.path() / "a.log");
+  const auto a_port = a.control_port();
+  ASSERT_TRUE(a_port) << a.log();
+  ControlClient a_control(*a_port);
+  ASSERT_TRUE(eventually([&] { return field(a_control.request("STATUS"), "t=") > 1.0; }, 60s));
+  // The exercise pauses for 3 s: it is now 3 s behind the wall clock.
+  ASSERT_EQ(a_control.request("PAUSE").rfind("OK", 0), 0u);
+  std::this_thread::sleep_for(3s);
+  ASSERT_EQ(a_control.request("OP").rfind("OK", 0), 0u);
+  EXPECT_LT(field(a_control.request("STATUS"), "clock_offset="), -2.5);
+
+  auto b_args = server_args(dir, b_dis, unix_text(zero), (dir.path() / "b.csv").string());
+  b_args.insert(b_args.end(), {"--join", "127.0.0.1:" + std::to_string(*a_port)});
+  ServerProcess b(b_args, dir.path() / "b.log");
+  ASSERT_TRUE(b.wait_for_log("caught up")) << b.log();
+  EXPECT_NE(b.log().find("--join 127.0.0.1:" + std::to_string(*a_port) + ": the exercise is at"),
+            std::string::npos)
+      << b.log();
+  const auto b_port = b.control_port();
+  ASSERT_TRUE(b_port);
+  ControlClient b_control(*b_port);
+  const std::string sa = a_control.request("STATUS"), sb = b_control.request("STATUS");
+  EXPECT_NEAR(field(sa, "t="), field(sb, "t="), 0.5) << sa << "\n" << sb;
+  EXPECT_LT(field(sb, "clock_offset="), -2.5) << "it followed the wall clock, not the peer: " << sb;
+}
+
 TEST(StartAt, BadValuesAndFastTimeAreRefused) {
   TempDir dir;
   for (const std::vector<std::string>& extra :
