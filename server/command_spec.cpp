@@ -556,8 +556,9 @@ constexpr std::array kTable = {
     .verb = "STATUS", .group = "Simulation",
     .help = "Report simulation time, rate, run state, aircraft count and tick statistics, "
             "the write errors of the trace and the pcap recording (trace_errors, "
-            "record_errors); with the control socket also its sessions (open/max, refused busy, "
-            "closed idle, closed by the write deadline, failed AUTHs). Answered within a few "
+            "record_errors); with --start-at the offset from the shared clock (clock_offset, "
+            "docs/multi-host.md); with the control socket also its sessions (open/max, refused "
+            "busy, closed idle, closed by the write deadline, failed AUTHs). Answered within a few "
             "tens of ms at any pace, as every command is.",
     .example = "STATUS"}),
   // --- session -------------------------------------------------------------------------------
@@ -741,7 +742,9 @@ std::string commands_markdown() {
       "Error codes: `UNKNOWN_VERB`, `BAD_ARG` (with the usage), `ARG_COUNT` (with the usage), "
       "`BAD_LINE` (bytes that are not text), `LINE_TOO_LONG`, `AUTH`, `BUSY` (queue full, "
       "nothing queued), `NOT_ALLOWED`, `UNKNOWN_CALLSIGN`, `UNKNOWN_TYPE`, `UNKNOWN_WAYPOINT`, "
-      "`DUPLICATE`, `REJECTED` (well formed but impossible), `INTERNAL`. "
+      "`DUPLICATE`, `REJECTED` (well formed but impossible), `WRONG_PARTITION` (the callsign "
+      "belongs to another `--partition` process, named in the message), `UNREACHABLE` "
+      "(tgf-router: a partition's server did not answer), `INTERNAL`. "
       "A command answered with ERR changed nothing.\n";
   std::string_view group, verb;
   for (const CommandSpec& c : kTable) {

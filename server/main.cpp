@@ -243,6 +243,7 @@ int main(int argc, char** argv) {
     for (const auto& [setting, value] : given) setting->set(cfg, value);
     resolve_token(cfg, std::getenv("TGF_TOKEN"));
     check_setting_combinations(cfg);
+    cfg.sim.join_token = cfg.control.session.token;  // the exercise's token, for --join
     if (cfg.scenario.empty()) cfg.scenario = config_dir / "scenarios" / "default.yaml";
     std::optional<Journal> replay;
     if (!cfg.replay_journal_file.empty()) replay = replay_configuration(cfg, given);

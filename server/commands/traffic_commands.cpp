@@ -27,11 +27,14 @@ std::uint16_t add_flight(std::unique_ptr<Flight> flight, SimulationContext& ctx)
   rule.enabled = ctx.airspace.speed_limit_250kt;
   flight->aircraft.set_speed_limit_rule(rule);
   flight->transponder.set_flight_id(flight->callsign);
-  // A Mode S address per flight: deterministic from the seed and the entity index (the entity
-  // number with one DIS application; tgf has no registry of real 24-bit addresses; [PROPOSED]
-  // one visible rule).
-  flight->transponder.mode_s_address = static_cast<std::uint32_t>(
-      (ctx.seed * 2654435761u + ctx.traffic.entity_index(*flight) * 40503u) & 0xFFFFFFu);
+  // A Mode S address per flight: deterministic from the seed, the DIS site and the entity index
+  // (tgf has no registry of real 24-bit addresses; [PROPOSED] one visible rule). The site's low
+  // 8 bits above the entity index (below 2^20 for a million entities) times an odd factor: site 1
+  // gives the single-process addresses, and partitions differ by their site.
+  const std::uint64_t key = ((ctx.dis_settings.site - 1u) & 0xFFu) * (std::uint64_t{1} << 20) +
+                            ctx.traffic.entity_index(*flight);
+  flight->transponder.mode_s_address =
+      static_cast<std::uint32_t>((ctx.seed * 2654435761u + key * 40503u) & 0xFFFFFFu);
   return ctx.traffic.add(std::move(flight)).entity_number;
 }
 
