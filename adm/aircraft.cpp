@@ -427,19 +427,26 @@ control::ResolvedSpeed Aircraft::update_devices(const control::ResolvedSpeed& wa
     v_lim = fs.limit_cas_mps[flaps_];
   } else if (ils_armed_ && approach_.active()) {
     // Prepare for approach (10.1.1, Figure 10.3): the flaps the energy management selects (set
-    // speeds, urgency), one setting per step below its limit speed, never retracting; the gear
-    // by the urgency or in the landing configuration, below V_LE.
+    // speeds, urgency), one setting per flap interval below its limit speed less the margin
+    // the approach sequence keeps, never retracting; the gear by the urgency or in the landing
+    // configuration, below V_LE.
     const auto vmin = control::config_min_speeds(t, g, m, h, c);
     const control::FlapSpeeds fs = control::flap_speeds(t, m);
     const vertical::Devices& dev = approach_.devices();
+    device_timer_s_ += model_->dt_s();
     if (flaps_ < std::min(dev.flap, control::kFlapSettings - 1) &&
-        cas <= fs.limit_cas_mps[static_cast<std::size_t>(flaps_ + 1)])
+        device_timer_s_ >= control::terminal::kFlapStepInterval_s &&
+        cas <= fs.limit_cas_mps[static_cast<std::size_t>(flaps_ + 1)] -
+                   control::terminal::kLimitSpeedMargin_mps) {
       ++flaps_;
+      device_timer_s_ = 0.0;
+    }
     if ((dev.gear_down || flaps_ == control::kFlapSettings - 1) &&
         cas <= control::gear_limit_cas_mps(t))
       gear_down_ = true;
     v_min = vmin[static_cast<std::size_t>(flaps_)];
-    v_lim = fs.limit_cas_mps[static_cast<std::size_t>(flaps_)];
+    v_lim = fs.limit_cas_mps[static_cast<std::size_t>(flaps_)] -
+            control::terminal::kLimitSpeedMargin_mps;
   } else if (flaps_ > 0 || (commanded && want < v_min_clean)) {
     const auto vmin = control::config_min_speeds(t, g, m, h, c);
     const control::FlapSpeeds fs = control::flap_speeds(t, m);

@@ -51,6 +51,7 @@ void Aircraft::command_ils(const guidance::Localizer& loc, double gs_angle_rad, 
   runway_course_rad_ = ils_.course_rad;
   ils_armed_ = true;
   approach_.begin(x_.mass_kg);  // prepare for approach (10.2)
+  device_timer_s_ = terminal::kFlapStepInterval_s;  // the first flap step may come at once
   touchdown_ = Touchdown{};
 }
 
@@ -92,8 +93,14 @@ void Aircraft::begin_go_around(double h_m) {
 }
 
 void Aircraft::break_off_approach() {
+  // Before capture the prepare-for-approach descent (10.2) may already have left the cleared
+  // altitude and speed behind: a vector-off levels and holds the present state either way.
+  const bool preparing = ils_armed_ && approach_.active();
   ils_armed_ = false;
-  if (!on_approach(flight_phase_)) return;
+  approach_.end();
+  approach_brakes_ = false;
+  route_to_go_m_ = std::numeric_limits<double>::quiet_NaN();
+  if (!on_approach(flight_phase_) && !preparing) return;
   // A vector-off: level where the aircraft is (not below the manoeuvre height), the present
   // CAS held as a commanded speed so the en-route device logic keeps the configuration.
   const double cas = atmosphere::tas_to_cas(x_.tas_mps, x_.position.h_m, dT_K_);

@@ -38,7 +38,7 @@ dis:
   exercise: 1                      # DIS exercise ID; [1, 255]; --exercise
   site: 1                          # DIS site ID; [1, 65534]; --site
   application: 1                   # DIS application ID; [1, 65534]; --app
-  # DIS application IDs the entities are spread over, from dis.application on (65,533 entities each); [1, 65534]; --dis-applications
+  # DIS application IDs the entities are spread over, from dis.application on (65,533 entities each; 64 hold 4.19 million); [1, 64]; --dis-applications
   applications: 1
   # DIS destination: unicast, broadcast (with dis.broadcast) or multicast group; HOST:PORT; --dis-dest
   destination: 127.0.0.1:3000

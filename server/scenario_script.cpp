@@ -189,12 +189,17 @@ class Reader {
   }
 
   // Reads a called or loaded file; false (reported) when it cannot.
-  bool call(const ScriptVerb& v, double t, double not_before, std::string_view source,
-            int line_no, int depth) {
+  struct CalledFile {
+    ScenarioFile file;
+    std::vector<std::string> args;
+  };
+  // The file a PCALL/CALL/IC names, or nullopt with the line reported.
+  std::optional<CalledFile> find_called(const ScriptVerb& v, std::string_view source, int line_no,
+                                        int depth) {
     if (depth >= kMaxCallDepth) {
       report(source, line_no, "bad-argument", v.verb,
              fmt::format("{}: calls nested deeper than {} files", v.verb, kMaxCallDepth), true);
-      return false;
+      return std::nullopt;
     }
     std::optional<ScenarioFile> file;
     std::vector<std::string> args = v.args;
@@ -207,10 +212,13 @@ class Reader {
     if (!file) {
       report(source, line_no, "bad-argument", v.verb,
              fmt::format("{}: no scenario file '{}'", v.verb, v.file), true);
-      return false;
+      return std::nullopt;
     }
-    read(file->text, file->source, t, not_before, args, depth + 1);
-    return true;
+    return CalledFile{std::move(*file), std::move(args)};
+  }
+
+  void call(const CalledFile& c, double t, double not_before, int depth) {
+    read(c.file.text, c.file.source, t, not_before, c.args, depth + 1);
   }
 
   void command(std::string_view one, double t, std::string_view source, int line_no, int depth) {
@@ -230,15 +238,21 @@ class Reader {
           command(sv.command, t + sv.time_s, source, line_no, depth);
           return;
         case ScriptVerb::Kind::pcall:
-          call(sv, sv.absolute ? 0.0 : t, t, source, line_no, depth);
+          if (const auto c = find_called(sv, source, line_no, depth))
+            call(*c, sv.absolute ? 0.0 : t, t, depth);
           return;
         case ScriptVerb::Kind::ic:
-        case ScriptVerb::Kind::reset:
+        case ScriptVerb::Kind::reset: {
+          // An IC whose file is missing is a bad line that resets nothing.
+          std::optional<CalledFile> c;
+          if (sv.kind == ScriptVerb::Kind::ic && !(c = find_called(sv, source, line_no, depth)))
+            return;
           drop_after(t);
           script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, sv.verb});
           ++run_;
-          if (sv.kind == ScriptVerb::Kind::ic) call(sv, t, t, source, line_no, depth);
+          if (c) call(*c, t, t, depth);
           return;
+        }
         case ScriptVerb::Kind::none:
           break;
       }

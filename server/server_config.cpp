@@ -143,6 +143,9 @@ void check_setting_combinations(const ServerConfig& config) {
   if (!config.sim.dis_enabled && !config.sim.record_path.empty())
     throw Error("trace.record_pcap (--record) records the DIS datagrams sent, but DIS is off "
                 "(dis.enabled false, --no-dis): give one of them");
+  if (!config.sim.join.empty() && config.sim.start_at.empty())
+    throw Error("--join takes the exercise's time from a running partition of a shared clock, "
+                "but no --start-at is given: give both, or neither");
 }
 
 void load_server_config_file(const std::filesystem::path& path, ServerConfig& config) {

@@ -189,9 +189,9 @@ const std::array kSettings = std::to_array<Setting>({
      .set = [](ServerConfig& c, const V& v) { c.sim.dis.application = as<std::uint16_t>(v); },
      .get = [](const ServerConfig& c) { return int_text(c.sim.dis.application); }},
     {.name = "dis-applications", .yaml = "dis.applications", .flag = "--dis-applications",
-     .value_name = "N", .type = T::integer, .lo = 1, .hi = 65534,
+     .value_name = "N", .type = T::integer, .lo = 1, .hi = 64,
      .help = "DIS application IDs the entities are spread over, from dis.application on "
-             "(65,533 entities each)",
+             "(65,533 entities each; 64 hold 4.19 million)",
      .set = [](ServerConfig& c, const V& v) { c.sim.dis_applications = as<std::uint32_t>(v); },
      .get = [](const ServerConfig& c) { return int_text(c.sim.dis_applications); }},
     {.name = "dis-dest", .yaml = "dis.destination", .flag = "--dis-dest",

@@ -53,6 +53,8 @@ TOOL_RULES = {
     "tools/replay": ("core", "dis"),                  # reads a pcap, sends its datagrams
     # the server's parser, replies, session verbs and partition rule: the very protocol
     "tools/router": ("core", "server"),
+    # loads each .scn as tgf-server does (the server's scenario reader and Simulation)
+    "tools/scn_corpus": ("core", "adm", "server"),
 }
 # (including folder, included folder, why): narrower rules inside a library.
 FORBIDDEN_PAIRS = (
@@ -207,7 +209,7 @@ PLANTED = (
     ("adm/atmosphere.cpp", "#include <sys/socket.h>", "free of sockets"),
     ("adm/atmosphere.cpp", "#include <fstream>", "free of I/O"),
     ("core/earth.cpp", "#include <filesystem>", "free of I/O"),
-    ("adm/atmosphere.cpp", '#include "atmosphere_table.h"', "neither folder/x.h"),
+    ("adm/atmosphere.cpp", '#include "isa_tables.h"', "neither folder/x.h"),
     ("tests/core/earth_test.cpp", '#include "tools/bench/dis_sink.h"', None),
     ("server/reply.cpp", "#include <thread>", None),
 )

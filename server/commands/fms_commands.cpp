@@ -162,14 +162,32 @@ Reply set_lnav(const SetLnav& c, SimulationContext& ctx) {
     return Reply::success(c.callsign + " LNAV " + (lnav_on(*f) ? "ON" : "OFF"),
                           {{"lnav", lnav_on(*f)}});
   if (*c.state == Switch::off) {
-    if (lnav_on(*f)) {
+    // As HDG: the heading hold ends an ILS clearance (the localizer and DEST's final approach).
+    const FlightPhase p = f->aircraft.phase();
+    const bool cleared_ils =
+        f->aircraft.ils_armed() || p == FlightPhase::approach || p == FlightPhase::flare;
+    if (lnav_on(*f) || cleared_ils) {
       const double psi = f->aircraft.state().psi_rad;
-      f->aircraft.command_heading(psi, control::TurnDirection::shortest);
+      try {
+        f->aircraft.command_heading(psi, control::TurnDirection::shortest);
+      } catch (const Error& e) {
+        return Reply::error(ErrorCode::rejected, e.what());
+      }
       m.hold_heading(psi);
     }
-    return Reply::success(c.callsign + " LNAV OFF: heading " +
-                          std::to_string(static_cast<int>(std::lround(
-                              rad_to_deg(f->aircraft.state().psi_rad)))) + " true");
+    if (cleared_ils) {
+      f->guidance.set_localizer(std::nullopt);
+      f->approach_on_final = false;
+    }
+    std::string reply = c.callsign + " LNAV OFF: heading " +
+                        std::to_string(static_cast<int>(
+                            std::lround(rad_to_deg(f->aircraft.state().psi_rad)))) +
+                        " true";
+    if (cleared_ils)
+      reply += ", ILS approach cancelled, maintaining " +
+               std::to_string(static_cast<int>(std::lround(m_to_ft(f->aircraft.targets().h_m)))) +
+               " ft";
+    return Reply::success(reply);
   }
   const guidance::GuidanceStatus st = m.status();
   if (m.route().empty() || st.route_complete)

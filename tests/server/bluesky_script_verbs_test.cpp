@@ -131,6 +131,21 @@ TEST(BlueSkyScriptVerbs, IcResetsAndLoadsTheOtherFile) {
   EXPECT_EQ(tl[3], at(120, "ALT NEW1 FL80"));
 }
 
+// An IC naming a file that is not there is a bad line: nothing is reset or dropped.
+TEST(BlueSkyScriptVerbs, IcOfAMissingFileResetsNothing) {
+  const ScenarioScript s = parse_scenario(
+      "00:00:00.00>CRE OLD1 A320 52 4 90 FL100 250\n"
+      "00:01:40.00>IC nothere\n"
+      "00:02:00.00>ALT OLD1 FL90\n",
+      "ic.scn", with_files({}));
+  const auto tl = timeline(s);
+  ASSERT_EQ(tl.size(), 2u) << s.summary;
+  EXPECT_EQ(tl[0], at(0, "CRE OLD1 A320 52 4 90 FL100 250"));
+  EXPECT_EQ(tl[1], at(120, "ALT OLD1 FL90"));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("no scenario file 'nothere'"), std::string::npos) << s.warnings[0];
+}
+
 TEST(BlueSkyScriptVerbs, MalformedScriptVerbsAreWarnedBadLines) {
   const ScenarioScript s = parse_scenario(
       "00:00:00.00>SCHEDULE soon ALT KL1 FL100\n"

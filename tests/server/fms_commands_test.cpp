@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "adm/navigation/geodesy.h"
@@ -171,6 +172,59 @@ TEST_F(FmsCommands, LnavAndVnavSwitchTheRouteGuidance) {
   EXPECT_NEAR(m_to_ft(f->aircraft.state().position.h_m), 8000.0, 100.0);
   ASSERT_TRUE(run("VNAV NAV1 ON").ok);
   EXPECT_FALSE(f->vertical.altitudes_suspended());
+}
+
+// LNAV OFF on an ILS clearance is a vector-off as HDG is: the clearance and the localizer end,
+// the aircraft holds its altitude, and the reply says so.
+TEST_F(FmsCommands, LnavOffCancelsAnIlsClearance) {
+  // 12 nm out on 04L's extended centre line (course 031.1 true), 3,000 ft, heading in.
+  const nav::LatLon p = nav::rhumb_direct(kKjfk, units::deg_to_rad(211.1), nm_to_m(12));
+  char cre[96];
+  std::snprintf(cre, sizeof cre, "CRE ILS1 A320 %.5f %.5f 031 3000 180",
+                units::rad_to_deg(p.lat_rad), units::rad_to_deg(p.lon_rad));
+  ASSERT_TRUE(run(cre).ok);
+  ASSERT_TRUE(run("ILS ILS1 KJFK/04L").ok);
+  const Flight* f = flight("ILS1");
+  ASSERT_NE(f, nullptr);
+  ASSERT_TRUE(f->aircraft.ils_armed());
+  for (int i = 0; i < 50; ++i) sim->tick();
+  const Reply r = run("LNAV ILS1 OFF");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_NE(r.message.find("ILS approach cancelled"), std::string::npos) << r.message;
+  EXPECT_FALSE(f->aircraft.ils_armed());
+  EXPECT_FALSE(f->approach_on_final);
+  const double h0 = f->aircraft.state().position.h_m;
+  for (int i = 0; i < 1200; ++i) sim->tick();  // 2 min: no glide slope, no landing
+  ASSERT_NE(flight("ILS1"), nullptr);
+  EXPECT_EQ(f->aircraft.phase(), FlightPhase::airborne);
+  EXPECT_NEAR(f->aircraft.state().position.h_m, h0, ft_to_m(150.0));
+}
+
+// HDG during the prepare-for-approach descent of a high arrival (seed 10.2) levels where the
+// aircraft is: it neither climbs back to its old cleared altitude nor goes on descending.
+TEST_F(FmsCommands, HdgDuringTheHighDescentLevelsWhereTheAircraftIs) {
+  const nav::LatLon p = nav::rhumb_direct(kKjfk, units::deg_to_rad(211.1), nm_to_m(30));
+  char cre[96];
+  std::snprintf(cre, sizeof cre, "CRE HI1 A320 %.5f %.5f 031 11000 300",
+                units::rad_to_deg(p.lat_rad), units::rad_to_deg(p.lon_rad));
+  ASSERT_TRUE(run(cre).ok);
+  ASSERT_TRUE(run("ILS HI1 KJFK/04L").ok);
+  const Flight* f = flight("HI1");
+  ASSERT_NE(f, nullptr);
+  int t = 0;
+  while (t < 3000 && f->aircraft.state().position.h_m > ft_to_m(10000.0)) {
+    sim->tick();
+    ++t;
+  }
+  ASSERT_LT(f->aircraft.state().position.h_m, ft_to_m(10000.0)) << "no prepare-for-approach descent";
+  const Reply r = run("HDG HI1 090");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_NE(r.message.find("ILS approach cancelled"), std::string::npos) << r.message;
+  EXPECT_FALSE(f->aircraft.ils_armed());
+  const double h0 = f->aircraft.state().position.h_m;
+  for (int i = 0; i < 1200; ++i) sim->tick();
+  EXPECT_NEAR(f->aircraft.state().position.h_m, h0, ft_to_m(300.0));
+  EXPECT_LT(f->aircraft.state().position.h_m, ft_to_m(10500.0));  // not back to 11,000 ft
 }
 
 }  // namespace

@@ -207,6 +207,11 @@ TEST(ServerConfig, RecordingWithDisOffIsRefusedNotIgnored) {
   }
   c.sim.record_path.clear();
   EXPECT_NO_THROW(server::check_setting_combinations(c));
+
+  c.sim.join = "127.0.0.1:5757";  // --join without --start-at would be ignored
+  EXPECT_THROW(server::check_setting_combinations(c), Error);
+  c.sim.start_at = "2026-12-12T14:00:00Z";
+  EXPECT_NO_THROW(server::check_setting_combinations(c));
 }
 
 TEST(ServerConfig, TokenComesFromTheOptionTheFileOrTheEnvironment) {

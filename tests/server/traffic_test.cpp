@@ -135,10 +135,13 @@ TEST_F(TrafficTest, NavConfigIsSharedPerSeedAndChoice) {
 }
 
 // Issue 12 target 2 (docs/performance.md, "Memory per aircraft"): a Flight was 5200 bytes, 2688
-// after moving the cold state out. This guards against inline storage creeping back (a reserved
-// buffer or an error model held by value); raise it only with a reason in that table.
+// after moving the cold state out, 3168 with the approach energy management's state (issue 11:
+// vertical::ApproachGuidance, 464 bytes, held in Aircraft; cold outside an approach, to move
+// out with the rest of the terminal-area state). This guards against inline storage creeping
+// back (a reserved buffer or an error model held by value); raise it only with a reason in that
+// table.
 TEST(FlightSize, StaysWithinTheMeasuredBudget) {
-  EXPECT_LE(sizeof(Flight), 2816u);
+  EXPECT_LE(sizeof(Flight), 3200u);
 }
 
 }  // namespace
