@@ -13,7 +13,12 @@ if(TARGET tgf_server_tests AND TARGET tgf-pilot)
 endif()
 # tgf-scn-corpus on the BlueSky corpus written for tgf (tests/data/bluesky, its nav data in
 # BlueSky's formats; docs/bluesky.md): every file loads and every one flies 30 s.
+# It reads untrusted .scn files, so it runs in the sanitizer pass too: tgf_server_tests (built
+# by tgf_sanitize_suites) brings it.
 if(TARGET tgf-scn-corpus)
+  if(TARGET tgf_server_tests)
+    add_dependencies(tgf_server_tests tgf-scn-corpus)
+  endif()
   add_test(NAME scn_corpus_tool
            COMMAND tgf-scn-corpus ${PROJECT_SOURCE_DIR}/tests/data/bluesky
                    --navdata ${PROJECT_SOURCE_DIR}/tests/data/bluesky/navdata --fly 30 --list)
