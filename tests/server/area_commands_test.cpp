@@ -7,32 +7,21 @@
 #include "server/command_parser.h"
 #include "server/deletion_area.h"
 #include "server/simulation.h"
-#include "tests/server/flight_support.h"
+#include "tests/server/simulation_support.h"
 
 namespace tgf::server {
 namespace {
 
-Command parsed(std::string_view line) {
-  ParseResult r = parse_command(line);
-  if (const auto* e = std::get_if<ParseError>(&r)) ADD_FAILURE() << line << ": " << e->message;
-  return std::get<Command>(r);
-}
+using test::parsed;
 
 class AreaCommands : public ::testing::Test {
  protected:
   void SetUp() override {
-    SimulationConfig c;
-    c.as_fast_as_possible = true;
-    c.threads = 1;
-    c.dis_enabled = false;
-    c.stats_interval_s = 0.0;
-    sim = std::make_unique<Simulation>(c, test::shipped_fleet(), perf::GlobalParams{});
+    sim = test::fast_simulation(false);
   }
   Reply run(std::string_view line) { return sim->apply(parsed(line)); }
   bool exists(const std::string& cs) const {
-    for (const auto& f : sim->flights())
-      if (f->callsign == cs) return true;
-    return false;
+    return test::find_flight(*sim, cs) != nullptr;
   }
   void run_for(double s) {
     const double end = sim->sim_time_s() + s;

@@ -12,7 +12,7 @@
 #include "adm/navigation/geodesy.h"
 #include "server/command_parser.h"
 #include "server/simulation.h"
-#include "tests/server/flight_support.h"
+#include "tests/server/simulation_support.h"
 
 namespace tgf::server {
 namespace {
@@ -21,28 +21,16 @@ using units::ft_to_m;
 using units::m_to_ft;
 using units::nm_to_m;
 
-Command parsed(std::string_view line) {
-  ParseResult r = parse_command(line);
-  if (const auto* e = std::get_if<ParseError>(&r)) ADD_FAILURE() << line << ": " << e->message;
-  return std::get<Command>(r);
-}
+using test::parsed;
 
 class FmsCommands : public ::testing::Test {
  protected:
   void SetUp() override {
-    SimulationConfig c;
-    c.as_fast_as_possible = true;
-    c.threads = 1;
-    c.dis_enabled = false;
-    c.stats_interval_s = 0.0;
-    c.navdata_dir = TGF_SOURCE_DIR "/config/navdata";
-    sim = std::make_unique<Simulation>(c, test::shipped_fleet(), perf::GlobalParams{});
+    sim = test::fast_simulation(true);
   }
   Reply run(std::string_view line) { return sim->apply(parsed(line)); }
   const Flight* flight(const std::string& cs) const {
-    for (const auto& f : sim->flights())
-      if (f->callsign == cs) return f.get();
-    return nullptr;
+    return test::find_flight(*sim, cs);
   }
   // Runs until `cs` is gone or `max_s` of simulated time has passed; true when it left.
   bool run_until_gone(const std::string& cs, double max_s, bool* rolled_out = nullptr) {

@@ -10,7 +10,7 @@
 
 #include "server/command_parser.h"
 #include "server/simulation.h"
-#include "tests/server/flight_support.h"
+#include "tests/server/simulation_support.h"
 
 namespace tgf::server {
 namespace {
@@ -18,31 +18,19 @@ namespace {
 using units::ft_to_m;
 using units::m_to_ft;
 
-Command parsed(std::string_view line) {
-  ParseResult r = parse_command(line);
-  if (const auto* e = std::get_if<ParseError>(&r)) ADD_FAILURE() << line << ": " << e->message;
-  return std::get<Command>(r);
-}
+using test::parsed;
 
 class IlsCommands : public ::testing::Test {
  protected:
   void SetUp() override {
-    SimulationConfig c;
-    c.as_fast_as_possible = true;
-    c.threads = 1;
-    c.dis_enabled = false;
-    c.stats_interval_s = 0.0;
-    c.navdata_dir = TGF_SOURCE_DIR "/config/navdata";
-    sim = std::make_unique<Simulation>(c, test::shipped_fleet(), perf::GlobalParams{});
+    sim = test::fast_simulation(true);
     // 12 nm out on the KJFK/04L final, 1 nm right of it, on a 30 deg intercept, 2,500 ft.
     const Reply cre = run("CRE ARR1 A320 40.4421 -73.9029 001 2500 210");
     ASSERT_TRUE(cre.ok) << cre.message;
   }
   Reply run(std::string_view line) { return sim->apply(parsed(line)); }
   const Flight* flight(const std::string& cs) const {
-    for (const auto& f : sim->flights())
-      if (f->callsign == cs) return f.get();
-    return nullptr;
+    return test::find_flight(*sim, cs);
   }
   std::unique_ptr<Simulation> sim;
 };
