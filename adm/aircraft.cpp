@@ -140,6 +140,7 @@ Aircraft::Aircraft(const AircraftModel& model, const RunwayPosition& rwy, double
   dT_K_ = env.dT_K;
   flight_phase_ = FlightPhase::parked;
   runway_elevation_m_ = rwy.elevation_m;
+  datum_.set(rwy.elevation_m);
   runway_course_rad_ = x_.psi_rad;
   flaps_ = control::flap_setting(perf::Config::takeoff);  // 10.1.2: take-off flaps, gear down
   gear_down_ = true;

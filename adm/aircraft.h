@@ -75,6 +75,7 @@
 #include <limits>
 #include <optional>
 
+#include "adm/altimeter_datum.h"
 #include "adm/control/flap_schedule.h"
 #include "adm/control/lateral_control.h"
 #include "adm/control/longitudinal_control.h"
@@ -209,6 +210,9 @@ class Aircraft {
   /// V_R of this aircraft (CAS [m/s]), fixed when it is placed on the runway.
   double rotation_speed_cas_mps() const { return v_r_mps_; }
   double runway_elevation_m() const { return runway_elevation_m_; }
+  /// The altimeter datum for the present height (altimeter_datum.h): the departure runway, moving
+  /// to the ILS runway after an ILS clearance, sea level for an aircraft created airborne.
+  double altimeter_datum_m() const { return datum_.at(x_.position.h_m); }
 
   /// Cleared for the ILS approach and landing on loc's runway (glide slope gs_angle_rad, threshold
   /// crossing height tch_m). Throws tgf::Error (nothing changes) when the aircraft is not
@@ -338,6 +342,7 @@ class Aircraft {
   FlightPhase flight_phase_ = FlightPhase::airborne;
   bool departure_ = false;  ///< climbing out: flaps retract by the take-off schedule
   double runway_elevation_m_ = 0.0;
+  AltimeterDatum datum_;
   double runway_course_rad_ = 0.0;
   double v_r_mps_ = 0.0, cl_r_ = 0.0;  ///< V_R (CAS) and C_LR (5.48)
   double cleared_altitude_m_ = 0.0;

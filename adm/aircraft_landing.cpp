@@ -48,6 +48,7 @@ void Aircraft::command_ils(const guidance::Localizer& loc, double gs_angle_rad, 
   ils_m_per_rad_lat_ = earth::meridian_radius_m(ils_.lat_rad);
   ils_m_per_rad_lon_ = earth::prime_vertical_radius_m(ils_.lat_rad) * std::cos(ils_.lat_rad);
   runway_elevation_m_ = ils_.elevation_m;
+  datum_.change_to(ils_.elevation_m, x_.position.h_m);
   runway_course_rad_ = ils_.course_rad;
   ils_armed_ = true;
   approach_.begin(x_.mass_kg);  // prepare for approach (10.2)

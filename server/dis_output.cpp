@@ -39,10 +39,10 @@ dis::EntityFrame frame_of(const Flight& f, const dynamics::Environment& env,
   dis::EntityFrame frame;
   frame.position = x.position;
   // The model flies pressure altitude; the ESPDU carries the geometric height (above the
-  // ellipsoid, taken as mean sea level) on the day's ISA offset, from the aircraft's runway as
-  // the altimeter datum (its wheels on the runway sit at the elevation) or sea level.
+  // ellipsoid, taken as mean sea level) on the day's ISA offset, from the aircraft's altimeter
+  // datum (its wheels on the runway sit at the elevation; adm/altimeter_datum.h).
   frame.position.h_m =
-      atmosphere::geometric_height_m(x.position.h_m, env.dT_K, ac.runway_elevation_m());
+      atmosphere::geometric_height_m(x.position.h_m, env.dT_K, ac.altimeter_datum_m());
   frame.v_ned_mps = k * d.v_ned_mps;
   // Linear acceleration for the second-order DR algorithms: the turn's centripetal term
   // (track rate times ground speed, to the right of the track) is the dominant one.

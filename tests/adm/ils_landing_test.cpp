@@ -298,6 +298,44 @@ TEST_P(IlsLanding, HotAndHighAirport) {
             r0.stop_past_threshold_m - r0.td.distance_past_threshold_m);
 }
 
+// Issue 10: the ESPDU height (geometric height of the pressure altitude from the altimeter
+// datum) does not step when the ILS clearance moves the datum from sea level to a 5,000 ft
+// airport at ISA +20 K, where the two datums put the same pressure altitude about 350 ft apart;
+// on the runway the wheels are at its elevation.
+TEST(IlsLanding, EspduHeightContinuousWhenTheClearanceMovesTheDatum) {
+  const perf::AircraftType& t = type("A320");
+  const double m = mass_of(t, 0.6);
+  const double elev = ft_to_m(5000), dT = 20.0;
+  const double cas = control::approach_schedule_cas_mps(t, test::global_params(), ft_to_m(3000), m);
+  Arrival a(t, m, elev, dT, ft_to_m(2500), cas);
+  const double h0 = a.ac.state().position.h_m;
+  const double jump_m =
+      atmosphere::geometric_height_m(h0, dT, elev) - atmosphere::geometric_height_m(h0, dT, 0.0);
+  ASSERT_GT(std::abs(jump_m), ft_to_m(300.0));  // what a switch of the datum would show
+  EXPECT_EQ(a.ac.altimeter_datum_m(), 0.0);     // the clearance changes nothing at once
+  auto z_of = [&] {
+    return atmosphere::geometric_height_m(a.ac.state().position.h_m, dT, a.ac.altimeter_datum_m());
+  };
+  double z = z_of(), h = h0, worst_ratio = 0.0;
+  bool landed = false;
+  for (int i = 0; i < 4000 && !landed; ++i) {
+    a.tick();
+    const double z1 = z_of(), h1 = a.ac.state().position.h_m;
+    // the height moves with the pressure altitude: T/T_ISA (about 1.08) plus the datum's blend
+    if (std::abs(h1 - h) > 1e-3)
+      worst_ratio = std::max(worst_ratio, std::abs(z1 - z) / std::abs(h1 - h));
+    EXPECT_LE(std::abs(z1 - z), 1.3 * std::abs(h1 - h) + 1e-6) << "tick " << i;
+    z = z1;
+    h = h1;
+    landed = a.ac.on_ground();
+  }
+  ASSERT_TRUE(landed);
+  EXPECT_EQ(a.ac.altimeter_datum_m(), elev);
+  EXPECT_NEAR(z, a.ac.state().position.h_m, 0.01);  // wheels on the runway at its elevation
+  EXPECT_NEAR(z, elev, 0.5);
+  EXPECT_GT(worst_ratio, 1.0);
+}
+
 // Issue 10: established at a commanded speed below the schedule (an A320 at 180 kt, say), the
 // capture releases the speed and it only comes down from there, inside the limit speeds.
 TEST_P(IlsLanding, CommandedSpeedBelowTheScheduleAtCapture) {
