@@ -41,7 +41,7 @@ constexpr auto kConflictVerbs = std::to_array<std::string_view>({
     "PRIORULES", "ZONER",  "ZONEDH",  "DTLOOK",  "DTNOLOOK", "RFACH",  "RFACV",  "ASA_ASAS",
     "RSZONER",  "RSZONEDH", "CDMETHOD", "SWASAS", "DTASAS", "CD",    "MVP",    "SSDCONF"});
 constexpr auto kTrafficVerbs = std::to_array<std::string_view>({
-    "DEST", "ORIG",  "LNAV",  "VNAV",   "AREA",    "SYN",      "PCALL",
+    "DEST", "ORIG",  "LNAV",  "VNAV",   "AREA",    "SYN",      "PCALL",  "BEFORE",
     "CALL",     "IC",      "AFTER",   "AT",     "ATALT",  "ATSPD",   "ATDIST",   "SCHEDULE",
     "DELAY",    "TRAFGEN", "MCRE",    "CRUISESPD", "RTF", "FF",      "FF_SNAP",  "RESET",
     "SWTOC",    "SWTOD",   "RTA",     "SETMASS", "DRONE", "TXI",     "DT",       "NOISE",
@@ -361,6 +361,27 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     }
   }
   r.verb = verb;
+  if (verb == "CRUISESPD" && words.size() == 3) {
+    // route.py cruisespd: the speed the autopilot flies after the turn in progress, held to
+    // the performance limits. tgf: a SPD now (a lenient load holds it to the slowest speed).
+    r.notes.push_back("CRUISESPD flown as SPD from now (BlueSky applies it after a turn)");
+    words[0] = "SPD";
+    verb = "SPD";
+  } else if (verb == "AT" && (words.size() == 4 || words.size() == 5)) {
+    // route.py at: `AT acid wp alt/spd` and `AT acid wp ALT alt` set the restriction at a
+    // route waypoint: tgf's CROSS. BlueSky's alt/spd form stores the speed as the altitude
+    // (a slip in route.py); tgf flies both as written.
+    const std::string a = upper(words[3]);
+    const std::size_t slash = a.find('/');
+    if (words.size() == 4 && slash != std::string::npos && a.find('/', slash + 1) == std::string::npos &&
+        a.find("--") == std::string::npos && slash > 0 && slash + 1 < a.size()) {
+      words = {"CROSS", words[1], words[2], a.substr(0, slash), a.substr(slash + 1)};
+      verb = "CROSS";
+    } else if (words.size() == 5 && a == "ALT") {
+      words = {"CROSS", words[1], words[2], words[4]};
+      verb = "CROSS";
+    }
+  }
   if (verb == "QUIT" || verb == "EXIT") {
     r.quit = true;
     return r;
@@ -426,6 +447,17 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     return r;
   }
   normalise_arguments(*spec, args, r.notes);
+  double v = 0.0;
+  if (spec->verb == "SPD" && args.size() == 2 && is_number(args[1], v) &&
+      (v <= 0.1 || (v >= 2.0 && v < kLimits.min_cas_kt))) {
+    // BlueSky's txt2spd: Mach only in (0.1, 2), so 0 is 0 kt CAS; its performance limits hold
+    // an airborne aircraft at its minimum speed. tgf: the lowest CAS it reads, then (a
+    // lenient load) the slowest speed the aircraft may fly.
+    r.notes.push_back(fmt::format("speed {} is {} kt CAS in BlueSky; flown at the slowest "
+                                  "speed the aircraft may fly",
+                                  args[1], plain(v)));
+    args[1] = plain(kLimits.min_cas_kt);
+  }
   std::string line(spec->verb);
   if (!args.empty()) line += " " + join(args);
   r.lines.push_back(std::move(line));

@@ -11,7 +11,8 @@
 ///                            `isrelative = ... == 'ABS'`); tgf follows its documentation.
 ///   IC file                  RESET, then the file's lines from the line's time on
 ///   RESET                    every aircraft deleted, the wind calm, no deletion area; the
-///                            script's later lines are dropped (BlueSky clears its stack)
+///                            script's lines after its time are dropped (BlueSky clears its
+///                            stack; lines of its time were stacked already and still run)
 ///   BOX name lat lon lat lon [top bottom], CIRCLE name lat lon radius_nm: still skipped as
 ///                            display, but remembered, so that `AREA name` is that box or circle
 ///                            (the deletion area, command AREA; a circle's altitudes are dropped)

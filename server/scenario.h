@@ -11,6 +11,7 @@
 /// Errors throw tgf::Error naming the file, the line and the field.
 /// Tested in tests/server/scenario_test.cpp.
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -75,6 +76,8 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source);
 /// Reads a scenario file, YAML or .scn by its extension. A .scn loads as BlueSky loads it
 /// (a line tgf cannot honour is a warning) unless `strict`, where any such line is an error.
 /// YAML scenarios are always strict.
-Scenario load_scenario_file(const std::filesystem::path& path, bool strict = false);
+/// `seed`: a .scn's random traffic (MCRE, SYN SIMPLED), tgf-server's --seed.
+Scenario load_scenario_file(const std::filesystem::path& path, bool strict = false,
+                            std::uint64_t seed = 1);
 
 }  // namespace tgf::server

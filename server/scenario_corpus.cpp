@@ -101,6 +101,8 @@ CorpusFigures run_scenario_corpus(const fs::path& dir,
       if (!is_create(e.command)) continue;
       if (r.ok) {
         ++file.created;
+      } else if (r.code == ErrorCode::duplicate) {
+        ++file.duplicates;  // BlueSky creates nothing either (traffic.py cre)
       } else {
         ++file.refused;
         if (file.first_problem.empty())

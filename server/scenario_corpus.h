@@ -3,7 +3,8 @@
 /// scenario (load_scenario_file), then every line applied in time order through a Simulation
 /// (no DIS, no control socket) with the timeline's rules (Simulation::apply_scenario_entry:
 /// nearest flyable state, type stand-ins), optionally flying the traffic up to each line's time.
-/// "flying": the file creates aircraft and every CRE of it creates its aircraft (and, with
+/// "flying": the file creates aircraft and every CRE of it creates its aircraft, a CRE of a
+/// callsign already flying excepted (BlueSky ignores it too) (and, with
 /// fly_s, the traffic flew that long). Used by tgf-scn-corpus (tools/scn_corpus) and
 /// tests/server/scenario_corpus_test.cpp.
 
@@ -27,6 +28,9 @@ struct CorpusFile {
   std::string name;  ///< path relative to the corpus folder
   bool loaded = false;
   int created = 0, refused = 0;
+  /// CREs of a callsign already flying: BlueSky creates nothing either ("already exists",
+  /// traffic.py cre), so they do not count as refused.
+  int duplicates = 0;
   std::string first_problem;  ///< the load error or the first refused CRE
 };
 

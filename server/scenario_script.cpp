@@ -13,6 +13,8 @@
 #include "core/excerpt.h"
 #include "server/bluesky_dialect.h"
 #include "server/bluesky_script_verbs.h"
+#include "server/bluesky_traffic_generators.h"
+#include "server/argument.h"
 #include "server/command_parser.h"
 #include "server/reply.h"
 
@@ -128,7 +130,7 @@ constexpr int kMaxCallDepth = 16;
 class Reader {
  public:
   Reader(const ScenarioOptions& options, ScenarioScript& script)
-      : options_(options), script_(script) {}
+      : options_(options), script_(script), random_(options.seed) {}
 
   // `offset`: added to the file's times; `not_before`: earlier times run then (PCALL's
   // merge); `args`: %0.. substitutions.
@@ -138,7 +140,6 @@ class Reader {
     lines_read_ += lines.size();
     const int generation = generation_;
     for (const SourceLine& src : lines) {
-      if (generation != generation_) return;  // an IC or RESET dropped the rest
       const int line_no = src.line_no;
       const std::string_view line = trim(src.text);
       const std::size_t gt = line.find('>');
@@ -154,10 +155,13 @@ class Reader {
         continue;
       }
       t = std::max(t + offset, not_before);
+      // An IC, RESET or SYN dropped the lines after its time; BlueSky had already stacked
+      // those at its time (simstack.checkscen), so they still run.
+      if (generation != generation_ && t > cut_s_ + 1e-9) continue;
       const std::string rest_text =
           args.empty() ? std::string(line.substr(gt + 1)) : substitute_parameters(line.substr(gt + 1), args);
       std::string_view rest = rest_text;
-      while (generation == generation_) {
+      while (true) {
         const std::size_t semi = rest.find(';');
         const std::string_view one = trim(rest.substr(0, semi));
         rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
@@ -185,6 +189,7 @@ class Reader {
   // Drops what the script would run after t (BlueSky's reset clears its stack).
   void drop_after(double t) {
     ++generation_;
+    cut_s_ = t;
     std::erase_if(script_.entries, [t](const ScenarioEntry& e) { return e.time_s > t + 1e-9; });
   }
 
@@ -219,6 +224,35 @@ class Reader {
 
   void call(const CalledFile& c, double t, double not_before, int depth) {
     read(c.file.text, c.file.source, t, not_before, c.args, depth + 1);
+  }
+
+  // BlueSky's FF [time] (simulation.py fastforward): run, as fast as it can, for `time`
+  // seconds or for good. tgf: OP and RATE at its highest; after the time, RATE back to the
+  // script's last RATE (1 when it set none). Under --fast-time RATE changes nothing.
+  bool fast_forward(std::string_view one, double t, std::string_view source, int line_no,
+                    int depth) {
+    std::vector<std::string_view> w;
+    for (std::string_view r = one; !r.empty();) {
+      const std::size_t n = r.find_first_of(" ,\t");
+      if (n != 0) w.push_back(r.substr(0, n));
+      r = n == std::string_view::npos ? std::string_view{} : r.substr(n + 1);
+    }
+    std::string verb(w.empty() ? std::string_view{} : w[0]);
+    std::transform(verb.begin(), verb.end(), verb.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    if (verb != "FF" && verb != "FWD") return false;
+    double dt = 0.0;
+    if (w.size() > 2 || (w.size() == 2 && (!parse_bluesky_time(w[1], dt) || dt <= 0.0))) {
+      report(source, line_no, "bad-argument", verb,
+             fmt::format("{}: expected FF [time] (seconds or [HH:]MM:SS)", verb), true);
+      return true;
+    }
+    const std::string back = last_rate_;
+    command("OP", t, source, line_no, depth);
+    command(fmt::format("RATE {}", kLimits.max_rate), t, source, line_no, depth);
+    if (w.size() == 2) command("RATE " + back, t + dt, source, line_no, depth);
+    last_rate_ = back;  // the fast-forward is not the script's own rate
+    return true;
   }
 
   void command(std::string_view one, double t, std::string_view source, int line_no, int depth) {
@@ -256,6 +290,23 @@ class Reader {
         case ScriptVerb::Kind::none:
           break;
       }
+    }
+    if (fast_forward(one, t, source, line_no, depth)) return;
+    if (GeneratedTraffic g = generate_bluesky_traffic(one, random_); g.handled) {
+      if (!g.error.empty()) {
+        report(source, line_no, "traffic-not-mapped", g.verb, fmt::format("{}: {}", g.verb, g.error),
+               true);
+        return;
+      }
+      for (const std::string& n : g.notes)
+        script_.warnings.push_back(fmt::format("{}:{}: {}: {}", source, line_no, g.verb, n));
+      if (g.reset) {  // BlueSky's sim.reset(), as RESET: traffic deleted, later lines dropped
+        drop_after(t);
+        script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, g.verb});
+        ++run_;
+      }
+      for (const std::string& c : g.commands) command(c, t, source, line_no, depth);
+      return;
     }
     remember_shape(one, shapes_);  // BOX, CIRCLE: display verbs, but AREA may name them
     std::string shape_note;
@@ -310,6 +361,7 @@ class Reader {
                  true);
           continue;
         }
+        if (const auto* rate = std::get_if<SetRate>(&cmd)) last_rate_ = fmt::format("{}", rate->factor);
         script_.entries.push_back({t, std::move(cmd), line_no, 0, d.verb});
         ++run_;
       }
@@ -319,9 +371,12 @@ class Reader {
   const ScenarioOptions& options_;
   ScenarioScript& script_;
   int run_ = 0, waypoint_counter_ = 0, generation_ = 0;
+  double cut_s_ = 0.0;  // the time of the last IC, RESET or SYN (generation_ counts them)
   std::size_t lines_read_ = 0;
   std::optional<double> quit_s_;
   ShapeBook shapes_;
+  ScenarioRandom random_;
+  std::string last_rate_ = "1";  // the script's last RATE/RTF/DTMULT factor (FF goes back)
 };
 
 }  // namespace

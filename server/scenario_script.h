@@ -12,10 +12,13 @@
 ///   "arrivals.scn:12: BAD_ARG lat: '91' is out of range [-90, 90] degrees. Usage: CRE ..."
 /// BlueSky's script verbs SCHEDULE, DELAY, PCALL/CALL (with %0..%9), IC and RESET are carried
 /// out while reading (bluesky_script_verbs.h); the called files come from options.read_file.
+/// SYN's traffic-generating forms and MCRE become the CRE lines they make, at the line's time
+/// (bluesky_traffic_generators.h, seeded by options.seed).
 /// With skip_unknown_verbs, lines whose verb tgf lacks (BlueSky's PAN, ZOOM, ASAS...) become
 /// warnings instead, so BlueSky scenarios load. No I/O: the caller reads the file.
 /// Tested in tests/server/scenario_script_test.cpp.
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -54,6 +57,9 @@ struct ScenarioOptions {
   /// source); nullopt when there is none. Unset: such lines are warned bad lines.
   std::function<std::optional<ScenarioFile>(std::string_view name, std::string_view from)>
       read_file = nullptr;
+  /// The seed of BlueSky's random traffic (MCRE, SYN SIMPLED: bluesky_traffic_generators.h);
+  /// tgf-server gives its --seed, so a run is reproducible.
+  std::uint64_t seed = 1;
 };
 
 struct ScenarioScript {

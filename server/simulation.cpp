@@ -11,6 +11,7 @@
 #include "server/command_spec.h"
 #include "server/command_text.h"
 #include "server/commands/area_commands.h"
+#include "server/commands/autopilot_commands.h"
 #include "server/commands/conditional_commands.h"
 #include "server/commands/fms_commands.h"
 #include "server/commands/traffic_commands.h"
@@ -644,6 +645,24 @@ Reply Simulation::apply_scenario_entry(const ScenarioEntry& e) {
     ScenarioEntry again = e;
     again.command = std::move(*retyped);
     return apply_scenario_entry(again);  // now a known type: at most the envelope below
+  }
+  if (r.code == ErrorCode::duplicate) {
+    // BlueSky's traffic.cre: a callsign that exists is "already exists", nothing is done.
+    Reply same = r;
+    same.message += " (as in BlueSky: the line creates nothing, the first keeps flying)";
+    return same;
+  }
+  if (r.code == ErrorCode::rejected && std::holds_alternative<SetSpeed>(e.command)) {
+    // BlueSky's perf limits hold an airborne aircraft at its minimum speed (SPD acid 0).
+    const std::optional<SetSpeed> slowest =
+        commands::slowest_flyable_speed(std::get<SetSpeed>(e.command), ctx);
+    if (!slowest) return r;
+    const Reply again = apply(Command{*slowest});
+    if (again.ok)
+      spdlog::warn("scenario {}{}: flown at {}, the slowest the {} may fly (BlueSky holds "
+                   "it at its minimum speed)", scenario_entry_where(scenario_name_, e), r.message,
+                   commands::fmt_speed(slowest->speed), slowest->callsign);
+    return again.ok ? again : r;
   }
   if (r.code != ErrorCode::rejected) return r;
   Reply unresolved;

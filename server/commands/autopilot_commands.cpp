@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "adm/atmosphere.h"
+#include "adm/control/flap_schedule.h"
 #include "adm/navigation/magnetic.h"
 #include "adm/performance/performance.h"
 #include "core/error.h"
@@ -120,6 +122,29 @@ Reply speed(const SetSpeed& c, SimulationContext& ctx) {
   // ATC's speed cancels the route's speed restrictions; SCHED (resume normal speed) keeps them.
   if (c.speed.kind != SpeedTarget::Kind::schedule) f->vertical.suspend_speeds();
   return Reply::success(c.callsign + " speed " + fmt_speed(c.speed));
+}
+
+std::optional<SetSpeed> slowest_flyable_speed(const SetSpeed& c, const SimulationContext& ctx) {
+  const Flight* f = ctx.traffic.find(c.callsign);
+  if (!f || c.speed.kind == SpeedTarget::Kind::schedule) return std::nullopt;
+  const auto& ac = f->aircraft;
+  const auto& t = ac.model().type();
+  const double dT = ctx.airspace.env.dT_K;
+  double vmin = 0.0;
+  bool below = false;
+  for (double at : {ac.state().position.h_m, ac.targets().h_m}) {
+    const double v = control::min_selectable_speed_cas_mps(t, ctx.traffic.global(),
+                                                           ac.state().mass_kg, at, dT);
+    const auto cond = atmosphere::conditions(at, dT);
+    const double cas = c.speed.is_mach() ? atmosphere::mach_to_cas(c.speed.value, cond)
+                       : c.speed.kind == SpeedTarget::Kind::cas_mach
+                           ? std::min(c.speed.value, atmosphere::mach_to_cas(c.speed.pair_mach, cond))
+                           : c.speed.value;
+    below = below || cas < v;
+    vmin = std::max(vmin, v);
+  }
+  if (!below) return std::nullopt;
+  return SetSpeed{c.callsign, SpeedTarget::cas_mps(vmin * (1.0 + 1e-9))};
 }
 
 Reply vertical_speed(const SetVerticalSpeed& c, SimulationContext& ctx) {

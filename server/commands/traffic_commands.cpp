@@ -182,7 +182,8 @@ std::optional<FlyableCreate> nearest_flyable(const CreateAircraft& c,
     const double vmin = control::min_selectable_speed_cas_mps(*type, ctx.traffic.global(), mass,
                                                               h, dT);
     const double vmax = perf::max_speed_cas_mps(*type, h, dT);
-    const double held = std::clamp(cas, vmin, vmax);
+    // Just inside V_min,LD: a Mach converted back to CAS must not fall below it by rounding.
+    const double held = std::clamp(cas, vmin * (1.0 + 1e-9), vmax);
     if (held != cas) {
       // The nearest speed inside, in the unit given: a Mach stays a Mach.
       out.create.speed = s.is_mach() ? SpeedTarget::mach(atmosphere::cas_to_mach(held, cond))
