@@ -56,7 +56,7 @@ CorpusFigures run_scenario_corpus(const fs::path& dir,
     Scenario s;
     int bad_cre = 0;  // CRE lines that do not parse: aircraft the file wanted and did not get
     try {
-      s = load_scenario_file(path);
+      s = load_scenario_file(path, false, options.seed);
       // The skipped-verb table: the same reader, its counts (load_scenario_file keeps only
       // the summary text).
       const ScenarioScript script = parse_scenario(

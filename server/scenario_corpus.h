@@ -8,6 +8,7 @@
 /// fly_s, the traffic flew that long). Used by tgf-scn-corpus (tools/scn_corpus) and
 /// tests/server/scenario_corpus_test.cpp.
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -22,6 +23,7 @@ namespace tgf::server {
 struct CorpusOptions {
   std::string navdata_dir;  ///< nav data folder (YAML and BlueSky's text files); "" = none
   double fly_s = 0.0;       ///< simulated seconds flown (lines after it apply unflown); 0 = none
+  std::uint64_t seed = 1;   ///< the random traffic's seed (MCRE, SYN SIMPLED), as --seed
 };
 
 struct CorpusFile {

@@ -109,5 +109,40 @@ TEST(BlueSkyTrafficGenerators, RandomNumbersAreInRangeAndRepeatable) {
   }
 }
 
+// WALL: OWNSHIP from the west, 20 aircraft from the east 1.1 protected-zone radii (5 nm)
+// apart; FLOOR: OWNSHIP 3000 ft above the 20 others, told down to 17000 ft at 10 m/s.
+TEST(BlueSkyTrafficGenerators, WallAndFloorFormations) {
+  ScenarioRandom random(1);
+  const GeneratedTraffic wall = generate_bluesky_traffic("SYN WALL", random);
+  ASSERT_EQ(wall.commands.size(), 21u);
+  EXPECT_EQ(fields(wall.commands[0])[0], "OWNSHIP");
+  const double spacing_deg = num(fields(wall.commands[2])[2]) - num(fields(wall.commands[1])[2]);
+  EXPECT_NEAR(spacing_deg * 111319.0, 1.1 * 5.0 * 1852.0, 1.0);
+  const GeneratedTraffic floor = generate_bluesky_traffic("SYN FLOOR", random);
+  ASSERT_EQ(floor.commands.size(), 22u);
+  EXPECT_EQ(fields(floor.commands[0])[5], "23000");
+  EXPECT_EQ(floor.commands[1], "ALT OWNSHIP,17000,1969");  // 10 m/s = 1968.5 ft/min
+  EXPECT_EQ(fields(floor.commands[2])[5], "20000");
+}
+
+// SIMPLED: BlueSky's random distance and speed factors dd, ds in [0.92, 1.08], from the seed:
+// OWNSHIP 0.5 dd deg south at 200 ds m/s, INTRUDER 0.5 / dd deg east at 200 / ds m/s.
+TEST(BlueSkyTrafficGenerators, SimpledIsSeededAndStillAConflict) {
+  ScenarioRandom a(3), b(3), c(4);
+  const GeneratedTraffic ga = generate_bluesky_traffic("SYN SIMPLED", a);
+  EXPECT_EQ(ga.commands, generate_bluesky_traffic("SYN SIMPLED", b).commands);
+  EXPECT_NE(ga.commands, generate_bluesky_traffic("SYN SIMPLED", c).commands);
+  ASSERT_EQ(ga.commands.size(), 2u);
+  const auto own = fields(ga.commands[0]), intr = fields(ga.commands[1]);
+  const double dd = -num(own[2]) / 0.5;
+  EXPECT_GE(dd, 0.92);
+  EXPECT_LE(dd, 1.08);
+  const double ds = num(own[6]) / units::mps_to_kt(200.0);
+  EXPECT_GE(ds, 0.92 - 1e-4);
+  EXPECT_LE(ds, 1.08 + 1e-4);
+  EXPECT_NEAR(num(intr[3]), 0.5 / dd, 1e-5);
+  EXPECT_NEAR(num(intr[6]), units::mps_to_kt(200.0) / ds, 0.02);
+}
+
 }  // namespace
 }  // namespace tgf::server

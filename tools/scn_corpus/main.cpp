@@ -1,5 +1,5 @@
 // tgf-scn-corpus DIR [--navdata DIR] [--fleet DIR] [--unknown-type standin|refuse] [--fly S]
-//                [--list]
+//                [--seed K] [--list]
 // Runs every .scn under DIR as tgf-server loads it (BlueSky's lenient load, the type
 // stand-ins, the nearest flyable state; server/scenario_corpus.h) and prints
 //   files=N loaded=N flying=N
@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"standin", "refuse"}));
   app.add_option("--fly", options.fly_s, "Simulated seconds to fly each file (0: none)")
       ->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--seed", options.seed, "Seed of the random traffic (MCRE, SYN SIMPLED)");
   app.add_flag("--list", list, "One line per file that does not fly, with the first reason");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::off);  // a file's warnings are its figures here
