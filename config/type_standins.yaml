@@ -68,3 +68,12 @@ standins:
   - {type: DA42, as: C172, reason: "Diamond DA42: light twin piston, nearest light type"}
   - {type: M600, as: C172, reason: "Piper M600: single turboprop (2.7 t), nearest light single (slower)"}
   - {type: P06T, as: C172, reason: "Tecnam P2006T: light twin piston, nearest light type"}
+  # Designators of BlueSky's stock scenarios that had no entry (they flew as "*", B744): each
+  # with the nearest open type of its class (engine type and count, size).
+  - {type: PC12, as: C172, reason: "Pilatus PC-12: single turboprop (4.7 t), nearest light single (slower)"}
+  - {type: A139, as: C172, reason: "AW139 helicopter (6.8 t): the open fleet has no rotorcraft; the light single flies a similar speed (no hover)"}
+  - {type: EC35, as: C172, reason: "EC135 helicopter (2.9 t): no rotorcraft in the open fleet; nearest light type by speed (no hover)"}
+  - {type: EC55, as: C172, reason: "EC155 helicopter (4.9 t): no rotorcraft in the open fleet; nearest light type by speed (no hover)"}
+  - {type: EC75, as: C172, reason: "EC175 helicopter (7.5 t): no rotorcraft in the open fleet; nearest light type by speed (no hover)"}
+  - {type: B105, as: C172, reason: "Bo 105 helicopter (2.5 t): no rotorcraft in the open fleet; nearest light type by speed (no hover)"}
+  - {type: F16, as: C550, reason: "F-16 fighter (19 t): no military model; the business jet is the nearest small jet (far slower)"}
