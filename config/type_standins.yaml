@@ -70,6 +70,7 @@ standins:
   - {type: P06T, as: C172, reason: "Tecnam P2006T: light twin piston, nearest light type"}
   # Designators of BlueSky's stock scenarios that had no entry (they flew as "*", B744): each
   # with the nearest open type of its class (engine type and count, size).
+  - {type: TAMP, as: C172, reason: "Socata TB-9 Tampico: single-engine piston, nearest light single"}
   - {type: PC12, as: C172, reason: "Pilatus PC-12: single turboprop (4.7 t), nearest light single (slower)"}
   - {type: A139, as: C172, reason: "AW139 helicopter (6.8 t): the open fleet has no rotorcraft; the light single flies a similar speed (no hover)"}
   - {type: EC35, as: C172, reason: "EC135 helicopter (2.9 t): no rotorcraft in the open fleet; nearest light type by speed (no hover)"}
