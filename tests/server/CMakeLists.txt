@@ -23,6 +23,6 @@ if(TARGET tgf-scn-corpus)
            COMMAND tgf-scn-corpus ${PROJECT_SOURCE_DIR}/tests/data/bluesky
                    --navdata ${PROJECT_SOURCE_DIR}/tests/data/bluesky/navdata --fly 30 --list)
   set_tests_properties(scn_corpus_tool PROPERTIES
-                       PASS_REGULAR_EXPRESSION "files=13 loaded=13 flying=13\n"
+                       PASS_REGULAR_EXPRESSION "files=14 loaded=14 flying=14\n"
                        FAIL_REGULAR_EXPRESSION "not flying" LABELS "tgf_server_tests")
 endif()

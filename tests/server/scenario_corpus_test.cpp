@@ -62,7 +62,7 @@ TEST(ScenarioCorpus, EveryFileLoadsAndFlies) {
     EXPECT_GT(f.files, 0);
     return;  // a foreign corpus: the figures are the result
   }
-  EXPECT_EQ(f.files, 13);
+  EXPECT_EQ(f.files, 14);
   EXPECT_EQ(f.loaded, f.files);
   for (const CorpusFile& file : f.per_file)
     EXPECT_TRUE(file.created > 0 && file.refused == 0) << file.name << ": " << file.first_problem;
