@@ -16,6 +16,7 @@ option(TGF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TGF_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(TGF_WERROR "Treat warnings as errors" ON)
 option(TGF_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TGF_UNITY_TESTS "Compile each test folder in batches of eight files (faster full builds)" ON)
 option(TGF_FUZZ "Link tests/fuzz with libFuzzer and instrument everything (clang; tools/fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -9,6 +9,12 @@ function(tgf_add_test_suite name dir)
   endif()
   file(GLOB helpers CONFIGURE_DEPENDS ${dir}/*_support.cpp)
   add_executable(${name} ${sources} ${helpers})
+  if(TGF_UNITY_TESTS)
+    # Eight test files per translation unit: GoogleTest's, Eigen's and Asio's headers and
+    # templates are compiled once per batch, not once per file (a third to half less time for
+    # the suites). File-local names (anonymous namespaces) must be unique within the folder.
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
   # The suites' shared helpers: "tests/support/x.h"; library headers come with the libraries.
   tgf_export_folder(${name} PRIVATE tests)

@@ -17,6 +17,7 @@
 #include "adm/performance/bada_loader.h"
 #include "adm/performance/type_catalog.h"
 #include "bada_fixture_support.h"
+#include "tests/adm/reference_units.h"
 
 namespace {
 using namespace tgf;
@@ -27,9 +28,8 @@ using tgf::test::line_of;
 using tgf::test::read_text;
 using ::testing::HasSubstr;
 
-// Independent unit factors (ICAO Annex 5 / NIST SP 811), not units.h.
-constexpr double kFt = 0.3048;
-constexpr double kKt = 1852.0 / 3600.0;
+using test::kFt;  // independent of units.h (reference_units.h)
+using test::kKt;
 
 double num(const std::string& s) {
   return std::stod(s);

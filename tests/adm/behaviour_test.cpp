@@ -21,6 +21,7 @@
 #include "adm/performance/performance.h"
 #include "core/error.h"
 #include "fleet_support.h"
+#include "tests/adm/seed_step.h"
 
 namespace tgf {
 namespace {
@@ -35,7 +36,7 @@ using units::mps_to_fpm;
 using units::mps_to_kt;
 using units::rad_to_deg;
 
-constexpr double kDt_s = 0.5;  // the seed's step (ch. 7 intro)
+using test::kDt_s;
 
 struct Profile {
   const char* code;

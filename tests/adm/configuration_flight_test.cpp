@@ -10,6 +10,7 @@
 #include "adm/aircraft.h"
 #include "core/error.h"
 #include "fleet_support.h"
+#include "tests/adm/seed_step.h"
 
 namespace tgf {
 namespace {
@@ -24,7 +25,7 @@ const perf::AircraftType& type(const char* code) {
   return *t;
 }
 
-constexpr double kDt_s = 0.5;
+using test::kDt_s;
 
 // Issue 10: "CRE ... 3000 180 on an A320 is rejected because the clean minimum speed is 191 kt".
 // Created at 180 kt at 3,000 ft it is trimmed in a flap setting whose minimum speed is below

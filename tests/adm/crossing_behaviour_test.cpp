@@ -21,6 +21,7 @@
 #include "adm/atmosphere.h"
 #include "adm/guidance/vertical/crossing_planner.h"
 #include "fleet_support.h"
+#include "tests/adm/seed_step.h"
 
 namespace tgf::vertical {
 namespace {
@@ -33,7 +34,7 @@ using units::mps_to_fpm;
 using units::mps_to_kt;
 using units::nm_to_m;
 
-constexpr double kDt_s = 0.5;
+using test::kDt_s;
 
 struct Crossing {
   std::uint32_t id = 0;

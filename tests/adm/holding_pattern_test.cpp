@@ -25,7 +25,7 @@ using units::m_to_nm;
 using units::nm_to_m;
 using units::rad_to_deg;
 
-constexpr double kTas_kt = 220.0;
+constexpr double kHoldTas_kt = 220.0;
 
 struct HoldCase {
   double arrival_heading_deg;  // the aircraft flies this heading to the fix
@@ -41,7 +41,7 @@ TEST_P(HoldEntries, EntryThenStableRacetrackThroughTheFix) {
   // Start 15 nm before the fix on the arrival heading.
   const nav::LatLon start =
       nav::rhumb_direct(fix, deg_to_rad(k.arrival_heading_deg + 180), nm_to_m(15));
-  test::LateralSim sim(start, k.arrival_heading_deg, kTas_kt);
+  test::LateralSim sim(start, k.arrival_heading_deg, kHoldTas_kt);
   RouteManager m;
   HoldSpec s;
   s.fix = test::wpt("HOLDX", fix);
@@ -69,7 +69,7 @@ TEST_P(HoldEntries, EntryThenStableRacetrackThroughTheFix) {
   EXPECT_EQ(m.mode(), GuidanceMode::hold);
   EXPECT_EQ(m.holding().entry(), k.entry);
   ASSERT_GE(passages_s.size(), 4u);
-  const double gs = units::kt_to_mps(kTas_kt);
+  const double gs = units::kt_to_mps(kHoldTas_kt);
   const double turn_s = std::numbers::pi / (units::kG0_mps2 * std::tan(deg_to_rad(30)) / gs);
   const double lap_s = 2 * turn_s + 2 * 60.0;
   for (std::size_t i = 2; i < passages_s.size(); ++i)

@@ -19,6 +19,7 @@
 #include "adm/guidance/route_guidance.h"
 #include "core/error.h"
 #include "fleet_support.h"
+#include "tests/adm/seed_step.h"
 
 namespace tgf {
 namespace {
@@ -30,7 +31,7 @@ using units::m_to_ft;
 using units::mps_to_kt;
 using units::nm_to_m;
 
-constexpr double kDt_s = 0.5;
+using test::kDt_s;
 constexpr double kCourseDeg = 220.0;
 constexpr double kRunwayLength_m = 3048.0;  // a 10,000 ft runway
 

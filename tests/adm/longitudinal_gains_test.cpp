@@ -11,6 +11,7 @@
 #include "adm/atmosphere.h"
 #include "adm/control/longitudinal_gains.h"
 #include "core/units.h"
+#include "tests/adm/md80_support.h"
 
 namespace tgf::control {
 namespace {
@@ -19,15 +20,7 @@ using units::fpm_to_mps;
 using units::kt_to_mps;
 using units::lbf_to_n;
 
-perf::AircraftType md80_like() {
-  perf::AircraftType t;
-  t.code = "MD80-like";
-  t.engine_type = perf::EngineType::jet;
-  t.wing_area_m2 = 1209.0 * units::kFt_m * units::kFt_m;
-  t.m_min_kg = units::lb_to_kg(80000.0);
-  t.config[perf::index(perf::Config::clean)] = {kt_to_mps(130), 0.021, 0.046, true};
-  return t;
-}
+using test::md80_like;
 
 std::vector<std::complex<double>> sorted(std::vector<std::complex<double>> v) {
   std::sort(v.begin(), v.end(), [](auto a, auto b) {

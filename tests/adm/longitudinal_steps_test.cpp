@@ -8,6 +8,7 @@
 
 #include "adm/control/longitudinal_control.h"
 #include "core/units.h"
+#include "tests/adm/md80_support.h"
 
 namespace tgf::control {
 namespace {
@@ -16,14 +17,7 @@ using units::fpm_to_mps;
 using units::ft_to_m;
 using units::kt_to_mps;
 
-perf::AircraftType md80_like() {  // the digest's §13 illustrative data, not BADA
-  perf::AircraftType t;
-  t.code = "MD80-like";
-  t.wing_area_m2 = 1209.0 * units::kFt_m * units::kFt_m;
-  t.m_min_kg = units::lb_to_kg(80000.0);
-  t.config[perf::index(perf::Config::clean)] = {kt_to_mps(130), 0.021, 0.046, true};
-  return t;
-}
+using test::md80_like;
 
 class LongitudinalSteps : public ::testing::Test {
  protected:

@@ -8,14 +8,14 @@
 
 #include "adm/atmosphere.h"
 #include "adm/performance/performance.h"
+#include "tests/adm/reference_units.h"
 
 namespace {
 using namespace tgf;
 using perf::Config;
 
-// Independent unit factors (ICAO Annex 5), not units.h.
-constexpr double kFt = 0.3048;
-constexpr double kKt = 1852.0 / 3600.0;
+using test::kFt;  // independent of units.h (reference_units.h)
+using test::kKt;
 constexpr double kG0 = 9.80665;
 
 // A synthetic twin jet in SI, with the digest's engine coefficients (17.5).

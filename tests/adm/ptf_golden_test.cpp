@@ -18,6 +18,7 @@
 #include "adm/performance/performance.h"
 #include "adm/performance/ptf_table.h"
 #include "bada_fixture_support.h"
+#include "tests/adm/reference_units.h"
 
 namespace {
 using namespace tgf;
@@ -25,8 +26,8 @@ using tgf::test::bada_dir;
 using tgf::test::kBadaClasses;
 
 // Independent unit factors (ICAO Annex 5), not units.h.
-constexpr double kFt = 0.3048;
-constexpr double kKt = 1852.0 / 3600.0;
+using test::kFt;  // independent of units.h (reference_units.h)
+using test::kKt;
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> out;

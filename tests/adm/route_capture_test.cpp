@@ -26,8 +26,8 @@ using units::m_to_nm;
 using units::nm_to_m;
 using units::rad_to_deg;
 
-constexpr double kTas_kt = 250.0;
-const double kRt_nm = m_to_nm(nav::turn_radius_m(units::kt_to_mps(kTas_kt), deg_to_rad(30)));
+constexpr double kCaptureTas_kt = 250.0;
+const double kRt_nm = m_to_nm(nav::turn_radius_m(units::kt_to_mps(kCaptureTas_kt), deg_to_rad(30)));
 
 struct Fixes {
   nav::LatLon a, b, c, d;
@@ -116,7 +116,7 @@ nav::LatLon along_ab(double along_nm, double south_nm) {
 TEST(AutomaticCapture, CloseToRouteWrongDirection_Fig12_10) {
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(along_ab(20, 0.3), 270, kTas_kt);
+  LateralSim sim(along_ab(20, 0.3), 270, kCaptureTas_kt);
   m.capture_automatic();
   const CaptureResult r = fly(m, sim, 1500, 20);  // a U-turn first
   EXPECT_EQ(r.first_leg, 1);
@@ -131,7 +131,7 @@ TEST(AutomaticCapture, CloseToRouteWrongDirection_Fig12_10) {
 TEST(AutomaticCapture, FarFromRouteUsesDynamicFixThenAcuteJoin_Fig12_11) {
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(along_ab(10, 20), 0, kTas_kt);
+  LateralSim sim(along_ab(10, 20), 0, kCaptureTas_kt);
   m.capture_automatic();
   sim.run(m, 60);  // turned onto the dynamic fix
   // The dynamic fix is 3 r_t ahead of the abeam point: bearing atan(3 r_t / 20 nm) east of north.
@@ -151,7 +151,7 @@ TEST(AutomaticCapture, CloseHeadingTowardSegmentSmallerIntercept_Fig12_12) {
   RouteManager far_m, near_m;
   far_m.assign_route(route());
   near_m.assign_route(route());
-  LateralSim far_sim(along_ab(10, 20), 0, kTas_kt), near_sim(along_ab(10, 4), 30, kTas_kt);
+  LateralSim far_sim(along_ab(10, 20), 0, kCaptureTas_kt), near_sim(along_ab(10, 4), 30, kCaptureTas_kt);
   far_m.capture_automatic();
   near_m.capture_automatic();
   const CaptureResult rf = fly(far_m, far_sim, 600);
@@ -168,7 +168,7 @@ TEST(AutomaticCapture, AmbiguousRegionBetweenSegments_Fig12_13) {
   RouteManager m;
   m.assign_route(route());
   // 12 nm north and 16 nm east of B: past A-B, short of B-C, and east of C-D's extent.
-  LateralSim sim(nav::rhumb_direct(f.b, deg_to_rad(53), nm_to_m(20)), 180, kTas_kt);
+  LateralSim sim(nav::rhumb_direct(f.b, deg_to_rad(53), nm_to_m(20)), 180, kCaptureTas_kt);
   m.capture_automatic();
   sim.step(m);
   EXPECT_EQ(m.status().leg, 2);
@@ -186,7 +186,7 @@ TEST(AutomaticCapture, BehindStartAndBeyondEnd_RegionsAandC) {
   {
     RouteManager m;
     m.assign_route(route());
-    LateralSim sim(nav::rhumb_direct(f.a, deg_to_rad(270), nm_to_m(10)), 90, kTas_kt);
+    LateralSim sim(nav::rhumb_direct(f.a, deg_to_rad(270), nm_to_m(10)), 90, kCaptureTas_kt);
     m.capture_automatic();
     sim.step(m);
     EXPECT_EQ(m.status().leg, 1);
@@ -195,7 +195,7 @@ TEST(AutomaticCapture, BehindStartAndBeyondEnd_RegionsAandC) {
     RouteManager m;
     m.assign_route(route());
     // Past D and closer to C than to any other trailing fix.
-    LateralSim sim(nav::rhumb_direct(f.d, deg_to_rad(200), nm_to_m(20)), 0, kTas_kt);
+    LateralSim sim(nav::rhumb_direct(f.d, deg_to_rad(200), nm_to_m(20)), 0, kCaptureTas_kt);
     m.capture_automatic();
     sim.step(m);
     EXPECT_EQ(m.status().leg, 3);
@@ -211,7 +211,7 @@ TEST(VectoredCapture, AmbiguousPositionPicksTheBetterSegment_Fig12_14) {
   const Fixes f = fixes();
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(nav::rhumb_direct(f.b, deg_to_rad(200), nm_to_m(8)), 10, kTas_kt);
+  LateralSim sim(nav::rhumb_direct(f.b, deg_to_rad(200), nm_to_m(8)), 10, kCaptureTas_kt);
   const auto rep = m.capture_vectored(sim.input(), deg_to_rad(10));
   EXPECT_TRUE(rep.will_intercept);
   const CaptureResult r = fly(m, sim, 2000);
@@ -226,7 +226,7 @@ TEST(VectoredCapture, AmbiguousPositionPicksTheBetterSegment_Fig12_14) {
 TEST(VectoredCapture, PerpendicularVectorMergesAtLTurn_T36) {
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(along_ab(8, 20), 0, kTas_kt);
+  LateralSim sim(along_ab(8, 20), 0, kCaptureTas_kt);
   m.capture_vectored(sim.input(), 0.0);
   double max_hdg_dev = 0;
   while (m.mode() == GuidanceMode::vectored_capture && sim.t_s < 600) {
@@ -248,7 +248,7 @@ TEST(VectoredCapture, PerpendicularVectorMergesAtLTurn_T36) {
 TEST(VectoredCapture, VectorOppositeToRouteHeldUntilMergeDistance_Fig12_15) {
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(along_ab(25, -15), 200, kTas_kt);
+  LateralSim sim(along_ab(25, -15), 200, kCaptureTas_kt);
   const auto rep = m.capture_vectored(sim.input(), deg_to_rad(200));
   EXPECT_TRUE(rep.will_intercept);
   double max_hdg_dev = 0;
@@ -272,7 +272,7 @@ TEST(VectoredCapture, InterceptWarning_Fig8_29) {
   for (double hdg : {0.0, 180.0, 90.0}) {
     RouteManager m;
     m.assign_route(route());
-    LateralSim sim(along_ab(20, 10), hdg, kTas_kt);
+    LateralSim sim(along_ab(20, 10), hdg, kCaptureTas_kt);
     const auto rep = m.capture_vectored(sim.input(), deg_to_rad(hdg));
     SCOPED_TRACE(hdg);
     EXPECT_EQ(rep.will_intercept, hdg == 0.0);
@@ -299,7 +299,7 @@ TEST(InitialFixCapture, FromBehindPassesThroughFirstFix_Fig12_17) {
   const Fixes f = fixes();
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(nav::rhumb_direct(f.a, deg_to_rad(240), nm_to_m(15)), 120, kTas_kt);
+  LateralSim sim(nav::rhumb_direct(f.a, deg_to_rad(240), nm_to_m(15)), 120, kCaptureTas_kt);
   m.capture_initial_fix();
   const CaptureResult r = fly(m, sim, 2000);
   EXPECT_LE(m_to_nm(min_distance_to(sim, f.a)), 0.1);
@@ -313,7 +313,7 @@ TEST(InitialFixCapture, FromAheadFliesBackThroughFirstFix_Fig12_16) {
   const Fixes f = fixes();
   RouteManager m;
   m.assign_route(route());
-  LateralSim sim(nav::rhumb_direct(f.a, deg_to_rad(80), nm_to_m(15)), 90, kTas_kt);
+  LateralSim sim(nav::rhumb_direct(f.a, deg_to_rad(80), nm_to_m(15)), 90, kCaptureTas_kt);
   m.capture_initial_fix();
   const CaptureResult r = fly(m, sim, 2500);
   EXPECT_LE(m_to_nm(min_distance_to(sim, f.a)), 0.1 + 0.01);

@@ -13,6 +13,7 @@
 #include "adm/atmosphere.h"
 #include "adm/performance/performance.h"
 #include "fleet_support.h"
+#include "tests/adm/seed_step.h"
 
 namespace tgf {
 namespace {
@@ -24,7 +25,7 @@ using units::m_to_ft;
 using units::mps_to_fpm;
 using units::mps_to_kt;
 
-constexpr double kDt_s = 0.5;
+using test::kDt_s;
 
 class Schedules : public ::testing::TestWithParam<const char*> {
  protected:

@@ -14,6 +14,7 @@
 #include "adm/control/takeoff.h"
 #include "core/error.h"
 #include "fleet_support.h"
+#include "tests/adm/seed_step.h"
 
 namespace tgf {
 namespace {
@@ -23,7 +24,7 @@ using units::kt_to_mps;
 using units::m_to_ft;
 using units::mps_to_kt;
 
-constexpr double kDt_s = 0.5;
+using test::kDt_s;
 
 struct TakeoffRun {
   double roll_m = 0;          ///< threshold to lift-off

@@ -21,7 +21,7 @@ struct PlotRun {
   int status = -1;
   std::string out;
 };
-PlotRun bench(const std::string& args) {
+PlotRun plot_bench(const std::string& args) {
   PlotRun r;
   FILE* p = ::popen((std::string(TGF_BIN_DIR) + "/tgf-bench " + args + " 2>&1").c_str(), "r");
   if (!p) return r;
@@ -60,7 +60,7 @@ fs::path temp(const std::string& name) {
 TEST(BenchPlot, FastTimePlotKeepsTheLastLine) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed (tools/setup installs gnuplot-nox)";
   const fs::path png = temp("fast.png");
-  const PlotRun r = bench("--aircraft 50 --duration 5 --threads 1 --plot " + png.string());
+  const PlotRun r = plot_bench("--aircraft 50 --duration 5 --threads 1 --plot " + png.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(std::regex_match(last_stdout_line(r.out), std::regex(R"(aircraft_steps_per_s=[0-9]+(\.[0-9]+)?)")))
       << r.out;
@@ -76,7 +76,7 @@ TEST(BenchPlot, FastTimePlotKeepsTheLastLine) {
 TEST(BenchPlot, RealTimePlotHasTheLatenessPanel) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed (tools/setup installs gnuplot-nox)";
   const fs::path png = temp("paced.png");
-  const PlotRun r = bench("--aircraft 20 --duration 1 --real-time --threads 1 --plot " + png.string());
+  const PlotRun r = plot_bench("--aircraft 20 --duration 1 --real-time --threads 1 --plot " + png.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(std::regex_match(last_stdout_line(r.out),
                                std::regex(R"(lateness_p99_ms=[0-9]+(\.[0-9]+)? cpu_percent=[0-9]+(\.[0-9]+)?)")))
@@ -89,7 +89,7 @@ TEST(BenchPlot, RealTimePlotHasTheLatenessPanel) {
 }
 
 TEST(BenchPlot, AnUnwritablePathIsRefusedBeforeTheRun) {
-  const PlotRun r = bench("--aircraft 5 --duration 1 --plot /nonexistent-dir/x.png");
+  const PlotRun r = plot_bench("--aircraft 5 --duration 1 --plot /nonexistent-dir/x.png");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("--plot:"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("aircraft="), std::string::npos) << "nothing ran: " << r.out;

@@ -30,7 +30,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
 
-constexpr double kThrLat = 40.62200, kThrLon = -73.78560, kCourseDeg = 31.1;
+constexpr double kIlsThrLat = 40.62200, kIlsThrLon = -73.78560, kIlsCourseDeg = 31.1;
 
 struct Centreline {
   double cross_nm, along_nm;  ///< + right of the inbound course; + past the threshold
@@ -38,8 +38,8 @@ struct Centreline {
 Centreline centreline(double lat, double lon) {
   const GeographicLib::Rhumb& rh = GeographicLib::Rhumb::WGS84();
   double s12 = 0, azi = 0;
-  rh.Inverse(kThrLat, kThrLon, lat, lon, s12, azi);
-  const double a = units::deg_to_rad(azi - kCourseDeg);
+  rh.Inverse(kIlsThrLat, kIlsThrLon, lat, lon, s12, azi);
+  const double a = units::deg_to_rad(azi - kIlsCourseDeg);
   return {units::m_to_nm(s12 * std::sin(a)), units::m_to_nm(s12 * std::cos(a))};
 }
 
@@ -50,11 +50,11 @@ TEST(IlsApproach, InterceptsTracksTheLocalizerAndHoldsTheRunwayHeading) {
   // 16 nm out on the extended centreline, 2 nm left of it, heading course + 30.
   const GeographicLib::Rhumb& rh = GeographicLib::Rhumb::WGS84();
   double lat0 = 0, lon0 = 0, lat = 0, lon = 0;
-  rh.Direct(kThrLat, kThrLon, kCourseDeg + 180, units::nm_to_m(16), lat0, lon0);
-  rh.Direct(lat0, lon0, kCourseDeg - 90, units::nm_to_m(2), lat, lon);
+  rh.Direct(kIlsThrLat, kIlsThrLon, kIlsCourseDeg + 180, units::nm_to_m(16), lat0, lon0);
+  rh.Direct(lat0, lon0, kIlsCourseDeg - 90, units::nm_to_m(2), lat, lon);
   char cre[128];
   std::snprintf(cre, sizeof cre, "CRE LOC1 B738 %.6f %.6f %.1f 3000 220", lat, lon,
-                kCourseDeg + 30);
+                kIlsCourseDeg + 30);
   ASSERT_THAT(c.request(cre), StartsWith("OK"));
   ASSERT_TRUE(eventually([&] { return rig.dis.count("LOC1") > 0; }));
 
@@ -85,7 +85,7 @@ TEST(IlsApproach, InterceptsTracksTheLocalizerAndHoldsTheRunwayHeading) {
         const Centreline d = centreline(v->lat_deg, v->lon_deg);
         if (d.along_nm > -6 && d.along_nm < -1) {
           worst_nm = std::max(worst_nm, std::abs(d.cross_nm));
-          worst_hdg = std::max(worst_hdg, std::abs(angle_diff_deg(v->heading_deg, kCourseDeg)));
+          worst_hdg = std::max(worst_hdg, std::abs(angle_diff_deg(v->heading_deg, kIlsCourseDeg)));
           ++samples;
         }
         return v->deactivated();  // landed, rolled out and removed
@@ -107,7 +107,7 @@ TEST(IlsApproach, InterceptsTracksTheLocalizerAndHoldsTheRunwayHeading) {
   EXPECT_GT(end.along_nm, 0.0);
   EXPECT_LT(end.along_nm, units::m_to_nm(units::ft_to_m(12079)));
   EXPECT_LT(std::abs(end.cross_nm), 0.05);
-  EXPECT_LT(std::abs(angle_diff_deg(last->heading_deg, kCourseDeg)), 1.0);
+  EXPECT_LT(std::abs(angle_diff_deg(last->heading_deg, kIlsCourseDeg)), 1.0);
   EXPECT_THAT(c.request("POS LOC1"), StartsWith("ERR UNKNOWN_CALLSIGN "));
   EXPECT_THAT(c.request("LIST"), Not(HasSubstr("LOC1")));
   EXPECT_TRUE(rig.server->wait_for_log("LOC1 landed on KJFK/04L")) << rig.server->log();
@@ -119,9 +119,9 @@ TEST(IlsApproach, InterceptsTracksTheLocalizerAndHoldsTheRunwayHeading) {
 TEST(IlsApproach, ScenarioRouteEndingAtTheThresholdFliesTheLocalizer) {
   const GeographicLib::Rhumb& rh = GeographicLib::Rhumb::WGS84();
   double flat = 0, flon = 0, a0 = 0, o0 = 0, alat = 0, alon = 0;
-  rh.Direct(kThrLat, kThrLon, kCourseDeg + 180, units::nm_to_m(12), flat, flon);  // FINAL
-  rh.Direct(kThrLat, kThrLon, kCourseDeg + 180, units::nm_to_m(16), a0, o0);
-  rh.Direct(a0, o0, kCourseDeg + 90, units::nm_to_m(1.5), alat, alon);  // 1.5 nm right
+  rh.Direct(kIlsThrLat, kIlsThrLon, kIlsCourseDeg + 180, units::nm_to_m(12), flat, flon);  // FINAL
+  rh.Direct(kIlsThrLat, kIlsThrLon, kIlsCourseDeg + 180, units::nm_to_m(16), a0, o0);
+  rh.Direct(a0, o0, kIlsCourseDeg + 90, units::nm_to_m(1.5), alat, alon);  // 1.5 nm right
   char yaml[1024];
   std::snprintf(yaml, sizeof yaml,
                 "name: ils\n"
@@ -132,7 +132,7 @@ TEST(IlsApproach, ScenarioRouteEndingAtTheThresholdFliesTheLocalizer) {
                 "alt: 3000, speed: 220, route: [FINAL, KJFK/04L]}\n"
                 "  - {callsign: ILSOFF, type: B738, lat: %.6f, lon: %.6f, heading_deg: %.1f, "
                 "alt: 3000, speed: 220, route: [FINAL, KJFK/04L], navigation: {ils: false}}\n",
-                flat, flon, alat, alon, kCourseDeg, alat, alon, kCourseDeg);
+                flat, flon, alat, alon, kIlsCourseDeg, alat, alon, kIlsCourseDeg);
   TempDir dir;
   const auto scenario = dir.write("ils.yaml", yaml);
   const auto config = dir.write("server.yaml", "logging:\n  stats_interval_s: 0\n");
@@ -170,7 +170,7 @@ TEST(IlsApproach, ScenarioRouteEndingAtTheThresholdFliesTheLocalizer) {
     EXPECT_GT(samples[cs], 10);
     EXPECT_LT(worst_nm[cs], 0.05);
     EXPECT_GT(last_along_nm[cs], 1.0) << "never passed the threshold";
-    EXPECT_LT(std::abs(angle_diff_deg(last_hdg[cs], kCourseDeg)), 1.0);
+    EXPECT_LT(std::abs(angle_diff_deg(last_hdg[cs], kIlsCourseDeg)), 1.0);
   }
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "server_process_support.h"
+#include "startup_error_support.h"
 
 namespace tgf::itest {
 namespace {
@@ -34,14 +35,6 @@ std::string cmdline_of(pid_t pid) {
 }
 
 // A start-up that must fail: it exits non-zero (not by a signal) with every needle in its log.
-void expect_startup_error(const std::vector<std::string>& args, const TempDir& dir,
-                          const std::vector<std::string>& needles) {
-  const auto r = run_server(args, dir);
-  ASSERT_TRUE(r.status) << "still running: " << r.output;
-  ASSERT_TRUE(r.status->exited) << "killed by signal " << r.status->signal << ": " << r.output;
-  EXPECT_NE(r.status->code, 0) << r.output;
-  for (const auto& n : needles) EXPECT_THAT(r.output, HasSubstr(n));
-}
 
 TEST(InputSecurity, TokenFromAFileGuardsTheSession) {
   TempDir dir;

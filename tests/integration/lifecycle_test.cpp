@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "server_process_support.h"
+#include "startup_error_support.h"
 
 namespace tgf::itest {
 namespace {
@@ -33,7 +34,7 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
 }
 
 // The arguments every stand-alone run needs: our fleet and a config without periodic logging.
-std::vector<std::string> head_args(const TempDir& dir, const std::filesystem::path& scenario) {
+std::vector<std::string> server_args(const TempDir& dir, const std::filesystem::path& scenario) {
   const auto config = dir.write("server.yaml", "logging:\n  stats_interval_s: 0\n");
   return {"--config",   config.string(),  "--fleet", TGF_SOURCE_DIR "/config/aircraft",
           "--scenario", scenario.string()};
@@ -46,7 +47,7 @@ TEST(Lifecycle, ScnScriptRunsOnTime) {
                              "00:00:00.00>PAN KJFK\n"
                              "00:00:05.00>CRE SCN1 A320 40.0 -73.0 90 8000 250\n"
                              "00:00:10.00>ALT SCN1 12000\n");
-  auto args = head_args(dir, scn);
+  auto args = server_args(dir, scn);
   const auto trace = dir.path() / "trace.csv";
   args.insert(args.end(), {"--fast-time", "--duration", "30", "--trace", trace.string(),
                            "--no-control", "--no-dis"});
@@ -94,7 +95,7 @@ TEST(Lifecycle, YamlScenarioAircraftAndCommandsRunOnTime) {
                 "alt: FL200, speed: 280, time: \"00:00:03\"}\n"
                 "commands:\n"
                 "  - {time: \"00:00:08\", command: \"HDG YML1 180\"}\n");
-  auto args = head_args(dir, yaml);
+  auto args = server_args(dir, yaml);
   const auto trace = dir.path() / "trace.csv";
   args.insert(args.end(), {"--fast-time", "--duration", "120", "--trace", trace.string(),
                            "--no-control", "--no-dis"});
@@ -245,21 +246,11 @@ TEST(Lifecycle, DurationEndsARealTimeRunAndDeactivatesEveryAircraft) {
 
 // A start-up that must fail: exit status non-zero (not a signal) and every `needles` in the
 // output.
-void expect_startup_error(const std::vector<std::string>& args, const TempDir& dir,
-                          const std::vector<std::string>& needles) {
-  const auto r = run_server(args, dir);
-  ASSERT_TRUE(r.status) << "still running: " << r.output;
-  ASSERT_TRUE(r.status->exited) << "killed by signal " << r.status->signal << ": " << r.output;
-  EXPECT_NE(r.status->code, 0) << r.output;
-  for (const auto& n : needles) EXPECT_THAT(r.output, HasSubstr(n));
-  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("running: dt=")))
-      << "it started the simulation anyway";
-}
 
 TEST(Lifecycle, MalformedScenarioFileIsAStartUpError) {
   TempDir dir;
   const auto bad = dir.write("broken.yaml", "name: broken\naircraft:\n  - {callsign: X1, type\n");
-  auto args = head_args(dir, bad);
+  auto args = server_args(dir, bad);
   args.insert(args.end(), {"--no-control", "--no-dis"});
   expect_startup_error(args, dir, {"broken.yaml", "YAML"});
 }
@@ -267,7 +258,7 @@ TEST(Lifecycle, MalformedScenarioFileIsAStartUpError) {
 TEST(Lifecycle, UnknownKeyInScenarioIsAStartUpError) {
   TempDir dir;
   const auto bad = dir.write("typo.yaml", "name: typo\nairplanes: []\n");
-  auto args = head_args(dir, bad);
+  auto args = server_args(dir, bad);
   args.insert(args.end(), {"--no-control", "--no-dis"});
   expect_startup_error(args, dir, {"typo.yaml", "airplanes"});
 }
@@ -280,7 +271,7 @@ TEST(Lifecycle, UnknownAircraftTypeInScenarioIsAStartUpError) {
                              "alt: 9000, speed: 250}\n"
                              "  - {callsign: BAD1, type: ZZZZ, lat: 40, lon: -73, heading_deg: 0, "
                              "alt: 9000, speed: 250}\n");
-  auto args = head_args(dir, bad);
+  auto args = server_args(dir, bad);
   args.insert(args.end(), {"--no-control", "--no-dis"});
   expect_startup_error(args, dir, {"unknown-type", ":3", "UNKNOWN_TYPE", "ZZZZ"});
 }
@@ -288,7 +279,7 @@ TEST(Lifecycle, UnknownAircraftTypeInScenarioIsAStartUpError) {
 TEST(Lifecycle, AircraftAboveItsCeilingInScenarioIsAStartUpError) {
   TempDir dir;
   const auto bad = dir.write("too-high.scn", "00:00:00>CRE HI1 C172 40 -73 0 FL300 100\n");
-  auto args = head_args(dir, bad);
+  auto args = server_args(dir, bad);
   args.insert(args.end(), {"--no-control", "--no-dis", "--strict"});
   expect_startup_error(args, dir, {"too-high", ":1", "REJECTED", "ceiling"});
 }
@@ -303,7 +294,7 @@ TEST(Lifecycle, ScnLoadsAsBlueSkyDoesWithoutStrict) {
                              "00:00:00>CRE HI1 C172 40 -73 0 FL300 100\n"
                              "00:00:00>CRE OK1 A320 40 -73 0 FL200 250\n"
                              "00:00:10>HOLD\n");
-  auto args = head_args(dir, scn);
+  auto args = server_args(dir, scn);
   args.insert(args.end(), {"--fast-time", "--duration", "600", "--no-control", "--no-dis"});
   const auto r = run_server(args, dir);
   ASSERT_TRUE(r.status && r.status->exited) << r.output;
@@ -324,7 +315,7 @@ TEST(Lifecycle, BadDisDestinationIsAStartUpError) {
       {"not an address:3000", {"DIS", "'not an address' is not an IP address"}}};
   for (const auto& [dest, needles] : cases) {
     SCOPED_TRACE(dest);
-    auto args = head_args(dir, scn);
+    auto args = server_args(dir, scn);
     args.insert(args.end(), {"--no-control", "--dis-dest", dest});
     expect_startup_error(args, dir, needles);
   }
@@ -333,7 +324,7 @@ TEST(Lifecycle, BadDisDestinationIsAStartUpError) {
 TEST(Lifecycle, NonLoopbackControlWithoutATokenIsAStartUpError) {
   TempDir dir;
   const auto scn = dir.write("empty.yaml", "name: empty\n");
-  auto args = head_args(dir, scn);
+  auto args = server_args(dir, scn);
   args.insert(args.end(), {"--no-dis", "--control", "0.0.0.0:0"});
   expect_startup_error(args, dir, {"0.0.0.0", "not loopback", "token"});
 }

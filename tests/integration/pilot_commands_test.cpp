@@ -23,9 +23,6 @@ namespace {
 using units::ft_to_m;
 using units::kt_to_mps;
 
-bool is_ok(const std::string& reply) {
-  return reply.rfind("OK", 0) == 0;
-}
 
 // Waits for the first ESPDU of `cs` and returns how many have come so far.
 // The HDG tests compare the DIS (true) heading with the commanded one: headings true (the

@@ -22,9 +22,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-bool is_ok(const std::string& reply) {
-  return reply.rfind("OK", 0) == 0;
-}
 
 class Protocol : public ::testing::Test {
  protected:

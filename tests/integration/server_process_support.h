@@ -252,6 +252,9 @@ double isa_cas_to_tas_mps(double cas_mps, double h_m);
 /// Signed smallest difference b - a of two angles in degrees, in (-180, 180].
 double angle_diff_deg(double a_deg, double b_deg);
 
+/// True for an `OK` reply of the control protocol.
+inline bool is_ok(const std::string& reply) { return reply.rfind("OK", 0) == 0; }
+
 /// The value after "key " in a text reply ("... cas 250.0 kt ..." -> 250.0); nullopt if absent.
 std::optional<double> reply_number(const std::string& reply, const std::string& key);
 

@@ -26,7 +26,7 @@
 namespace tgf::mhtest {
 namespace {
 
-constexpr const char* kToken = "netns-exercise-token-0123";
+constexpr const char* kNetnsToken = "netns-exercise-token-0123";
 constexpr std::uint16_t kDisPort = 30777, kControlPort = 5000;
 const char* const kGroup = "239.77.0.1";
 
@@ -46,7 +46,7 @@ TEST(NetnsExercise, ThreeServersOneRouterOneReceiver) {
     GTEST_SKIP() << "cannot create the network namespaces (" << lab.failure()
                  << "): the multi-host exercise was NOT tested here";
   itest::TempDir dir;
-  const auto token = dir.write("token", std::string(kToken) + "\n");
+  const auto token = dir.write("token", std::string(kNetnsToken) + "\n");
   const std::string zero = [] {
     char b[40];
     std::snprintf(b, sizeof b, "%.3f",
@@ -87,7 +87,7 @@ TEST(NetnsExercise, ThreeServersOneRouterOneReceiver) {
   ASSERT_TRUE(router.wait_for_log("for 3 partitions")) << router.log();
   LineClient pilot(lab.ns("rt"), lab.address("rt"), 5000);
   ASSERT_TRUE(pilot.connected());
-  ASSERT_EQ(pilot.request(std::string("AUTH ") + kToken).rfind("OK", 0), 0u);
+  ASSERT_EQ(pilot.request(std::string("AUTH ") + kNetnsToken).rfind("OK", 0), 0u);
   ASSERT_NE(pilot.request("FORMAT JSON").find("\"ok\":true"), std::string::npos);
 
   // Every entity exactly once, no ID collision, each from its partition's site.

@@ -19,16 +19,16 @@
 namespace tgf::dis {
 namespace {
 
-const std::string kBin = TGF_BIN_DIR;
-const std::string kSrc = TGF_SOURCE_DIR;
+const std::string kBinDir = TGF_BIN_DIR;
+const std::string kSrcDir = TGF_SOURCE_DIR;
 
 TEST(ServerRecord, EveryDatagramSentIsInThePcapAndTsharkDecodesIt) {
   itest::TempDir dir;
   const auto pcap = dir.path() / "server.pcap";
   const std::uint16_t dis_port = itest::free_udp_port();
   itest::ServerProcess server(
-      {"--fleet", kSrc + "/config/aircraft", "--navdata", kSrc + "/config/navdata", "--scenario",
-       kSrc + "/config/scenarios/default.yaml", "--control", "127.0.0.1:0", "--dis-dest",
+      {"--fleet", kSrcDir + "/config/aircraft", "--navdata", kSrcDir + "/config/navdata", "--scenario",
+       kSrcDir + "/config/scenarios/default.yaml", "--control", "127.0.0.1:0", "--dis-dest",
        "127.0.0.1:" + std::to_string(dis_port), "--threads", "1", "--fast-time", "--duration",
        "30", "--stats-interval", "0", "--record", pcap.string()},
       dir.path() / "server.log");
@@ -82,7 +82,7 @@ TEST(ServerRecord, EveryDatagramSentIsInThePcapAndTsharkDecodesIt) {
 TEST(ServerRecord, AnUnwritableRecordPathIsRefusedAtStartUp) {
   itest::TempDir dir;
   itest::ServerProcess server(
-      {"--fleet", kSrc + "/config/aircraft", "--navdata", kSrc + "/config/navdata", "--control",
+      {"--fleet", kSrcDir + "/config/aircraft", "--navdata", kSrcDir + "/config/navdata", "--control",
        "127.0.0.1:0", "--dis-dest", "127.0.0.1:9", "--fast-time", "--duration", "1", "--record",
        (dir.path() / "no-such-dir" / "x.pcap").string()},
       dir.path() / "server.log");

@@ -23,7 +23,7 @@ ServerConfig apply(const std::string& yaml) {
   server::apply_server_config(yaml, "test.yaml", "/base", c);
   return c;
 }
-std::string error_of(const std::string& yaml) {
+std::string config_error_of(const std::string& yaml) {
   try {
     apply(yaml);
   } catch (const Error& e) {
@@ -77,38 +77,38 @@ TEST(ServerConfig, ValuesAndRelativePaths) {
 }
 
 TEST(ServerConfig, ErrorsNameLineColumnAndKey) {
-  EXPECT_EQ(error_of("dt_s: 0.1\nbogus: 1\n").rfind("test.yaml:2:1: bogus: unknown key (allowed: dt_s, "
+  EXPECT_EQ(config_error_of("dt_s: 0.1\nbogus: 1\n").rfind("test.yaml:2:1: bogus: unknown key (allowed: dt_s, "
                                                    "threads, seed, speed,", 0),
             0u);
-  EXPECT_EQ(error_of("dis:\n  version: 5\n"), "test.yaml:2:12: dis.version: 5 is outside [6, 7]");
-  EXPECT_EQ(error_of("dis: {destination: nohost}\n"),
+  EXPECT_EQ(config_error_of("dis:\n  version: 5\n"), "test.yaml:2:12: dis.version: 5 is outside [6, 7]");
+  EXPECT_EQ(config_error_of("dis: {destination: nohost}\n"),
             "test.yaml:1:20: dis.destination: 'nohost' is not HOST:PORT");
-  EXPECT_EQ(error_of("dt_s: fast\n"), "test.yaml:1:7: dt_s: 'fast' is not a number");
-  EXPECT_EQ(error_of("control: {port: 70000}\n"),
+  EXPECT_EQ(config_error_of("dt_s: fast\n"), "test.yaml:1:7: dt_s: 'fast' is not a number");
+  EXPECT_EQ(config_error_of("control: {port: 70000}\n"),
             "test.yaml:1:17: control.port: 70000 is outside [0, 65535]");
-  EXPECT_EQ(error_of("threads: 2.5\n"), "test.yaml:1:10: threads: '2.5' is not an integer");
-  EXPECT_EQ(error_of("dis: [1, 2]\n"), "test.yaml:1:6: dis: expected a mapping");
-  EXPECT_EQ(error_of("dis:\n  sight: 3\n").rfind("test.yaml:2:3: dis.sight: unknown key (allowed: "
+  EXPECT_EQ(config_error_of("threads: 2.5\n"), "test.yaml:1:10: threads: '2.5' is not an integer");
+  EXPECT_EQ(config_error_of("dis: [1, 2]\n"), "test.yaml:1:6: dis: expected a mapping");
+  EXPECT_EQ(config_error_of("dis:\n  sight: 3\n").rfind("test.yaml:2:3: dis.sight: unknown key (allowed: "
                                                  "enabled, version, exercise, site,",
                                                  0),
             0u);
-  EXPECT_NE(error_of("a: [\n").find("YAML"), std::string::npos);
-  EXPECT_EQ(error_of("dis:\n  dr_algorithm: fpb\n"),
+  EXPECT_NE(config_error_of("a: [\n").find("YAML"), std::string::npos);
+  EXPECT_EQ(config_error_of("dis:\n  dr_algorithm: fpb\n"),
             "test.yaml:2:17: dis.dr_algorithm: 'fpb' is not allowed (allowed: fpw, rpw, rvw, fvw)");
-  EXPECT_EQ(error_of("logging: {level: loud}\n"),
+  EXPECT_EQ(config_error_of("logging: {level: loud}\n"),
             "test.yaml:1:18: logging.level: 'loud' is not allowed (allowed: trace, debug, info, "
             "warn, error, critical, off)");
   // A complex key once escaped as yaml-cpp's exception (tests/fuzz/corpus/server_config/
   // crash-complex-key).
-  EXPECT_NE(error_of("dis:\n?  heartbeat: 5\n").find("expected a plain key"),
+  EXPECT_NE(config_error_of("dis:\n?  heartbeat: 5\n").find("expected a plain key"),
             std::string::npos);
   ServerConfig c = apply("bank_limits: {nominal_deg: 40, max_deg: 30}\n");
   EXPECT_THROW(server::apply_bank_limits(c, perf::GlobalParams{}), Error);
 }
 
 TEST(ServerConfig, DuplicateKeysAreRefused) {
-  EXPECT_EQ(error_of("dis:\n  site: 2\n  site: 3\n"), "test.yaml:3:3: dis.site: duplicate key");
-  EXPECT_EQ(error_of("speed: 2\nspeed: 3\n"), "test.yaml:2:1: speed: duplicate key");
+  EXPECT_EQ(config_error_of("dis:\n  site: 2\n  site: 3\n"), "test.yaml:3:3: dis.site: duplicate key");
+  EXPECT_EQ(config_error_of("speed: 2\nspeed: 3\n"), "test.yaml:2:1: speed: duplicate key");
 }
 
 TEST(ServerConfig, BooleansTakeEverySpellingInAnyCase) {
@@ -118,7 +118,7 @@ TEST(ServerConfig, BooleansTakeEverySpellingInAnyCase) {
     EXPECT_TRUE(apply(std::string("control: {allow_remote_without_token: ") + t + "}\n")
                     .control.allow_remote_without_token)
         << t;
-  EXPECT_EQ(error_of("dis: {broadcast: maybe}\n"),
+  EXPECT_EQ(config_error_of("dis: {broadcast: maybe}\n"),
             "test.yaml:1:18: dis.broadcast: 'maybe' is not a boolean (allowed: true, false, yes, "
             "no, on, off)");
 }
@@ -166,7 +166,7 @@ TEST(ServerConfig, SecuritySettingsHaveSafeDefaultsAndReadBack) {
   EXPECT_EQ(s.control.session.write_timeout, std::chrono::seconds(2));
   EXPECT_EQ(s.control.loopback_reserved, 2u);
   EXPECT_EQ(s.token_file, std::filesystem::path("/base/tok"));
-  EXPECT_NE(error_of("control: {idle_timeout_s: -1}\n"), "");
+  EXPECT_NE(config_error_of("control: {idle_timeout_s: -1}\n"), "");
 }
 
 namespace {
