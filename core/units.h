@@ -118,9 +118,19 @@ inline constexpr double kIsaTop_m = 20000.0;           ///< top of the modelled 
 inline constexpr double kA0_mps = 340.29398802608899;  ///< sqrt(kappa R T0) [m/s] (340.294)
 
 // --- angles ----------------------------------------------------------------------------------
+// The wraps take almost every angle within one turn of the range: those skip fmod (~100
+// instructions) by a subtraction that is exact where it is used (a in [2 pi, 4 pi): Sterbenz), so
+// every result has fmod's bits (tests/core/units_test.cpp, WrapFastPathsHaveTheBitsOfFmod).
 /// Wraps an angle to [0, 2 pi) (headings, tracks).
 inline double wrap_2pi(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
+  if (a >= 0.0) {
+    if (a < two_pi) return a;
+    if (a < 2.0 * two_pi) return a - two_pi;
+  } else if (a > -two_pi) {
+    a += two_pi;
+    return a >= two_pi ? 0.0 : a;
+  }
   a = std::fmod(a, two_pi);
   if (a < 0.0) a += two_pi;
   return a >= two_pi ? 0.0 : a;
@@ -128,7 +138,17 @@ inline double wrap_2pi(double a) {
 /// Wraps an angle to (-pi, pi] (longitudes, heading differences).
 inline double wrap_pi(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
-  a = std::fmod(a + std::numbers::pi, two_pi);
+  const double b = a + std::numbers::pi;
+  if (b > 0.0) {
+    if (b < two_pi) return b - std::numbers::pi;
+    if (b < 2.0 * two_pi) {
+      const double r = b - two_pi;
+      return (r <= 0.0 ? r + two_pi : r) - std::numbers::pi;
+    }
+  } else if (b > -two_pi) {
+    return (b + two_pi) - std::numbers::pi;
+  }
+  a = std::fmod(b, two_pi);
   if (a <= 0.0) a += two_pi;
   return a - std::numbers::pi;
 }
