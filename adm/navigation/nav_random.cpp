@@ -49,16 +49,71 @@ double NavRandom::uniform() {
   return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53;
 }
 
-double NavRandom::normal() {
-  if (has_cached_) {
-    has_cached_ = false;
-    return cached_;
+namespace {
+// Marsaglia & Tsang (2000), 256 layers: the base layer's right edge r and the common area v of
+// every layer (the base one includes the tail beyond r) under f(x) = exp(-x^2 / 2).
+constexpr double kZigR = 3.6541528853610088;
+constexpr int kZigLayers = 256;
+
+double unnormalised_pdf(double x) { return std::exp(-0.5 * x * x); }
+
+// x[0] = v / f(r) (the base layer as a rectangle), x[1] = r, then f(x[i+1]) = f(x[i]) + v / x[i]
+// up to x[256] = 0; f[i] = f(x[i]).
+struct ZigguratTables {
+  double x[kZigLayers + 1];
+  double f[kZigLayers + 1];
+};
+
+ZigguratTables make_ziggurat_tables() {
+  ZigguratTables t{};
+  const double fr = unnormalised_pdf(kZigR);
+  const double v = kZigR * fr + std::sqrt(std::numbers::pi / 2) * std::erfc(kZigR / std::sqrt(2.0));
+  t.x[0] = v / fr;
+  t.x[1] = kZigR;
+  for (int i = 1; i < kZigLayers - 1; ++i) {
+    t.x[i + 1] = std::sqrt(-2.0 * std::log(unnormalised_pdf(t.x[i]) + v / t.x[i]));
   }
-  const double r = std::sqrt(-2.0 * std::log(uniform()));
-  const double t = 2.0 * std::numbers::pi * uniform();
-  cached_ = r * std::sin(t);
-  has_cached_ = true;
-  return r * std::cos(t);
+  t.x[kZigLayers] = 0.0;
+  for (int i = 0; i <= kZigLayers; ++i) t.f[i] = unnormalised_pdf(t.x[i]);
+  return t;
+}
+
+const ZigguratTables& ziggurat() {
+  static const ZigguratTables t = make_ziggurat_tables();
+  return t;
+}
+}  // namespace
+
+double NavRandom::normal() {
+  const std::uint64_t bits = next_u64();
+  const unsigned layer = static_cast<unsigned>(bits & 0xffu);
+  // The top 53 bits as a signed fraction in [-1, 1): disjoint from the layer's 8 low bits.
+  const double u = static_cast<double>(static_cast<std::int64_t>(bits) >> 11) * 0x1.0p-52;
+  const ZigguratTables& t = ziggurat();
+  const double x = u * t.x[layer];
+  if (std::fabs(x) < t.x[layer + 1]) return x;  // inside the layer's box under the curve
+  return normal_outside_box(layer, u, x);
+}
+
+double NavRandom::normal_outside_box(unsigned layer, double u, double x) {
+  const ZigguratTables& t = ziggurat();
+  for (;;) {
+    if (layer == 0) {  // the tail beyond r (Marsaglia 1964)
+      double tx = 0, ty = 0;
+      do {
+        tx = std::log(uniform()) / kZigR;
+        ty = std::log(uniform());
+      } while (-2.0 * ty < tx * tx);
+      return u < 0 ? tx - kZigR : kZigR - tx;
+    }
+    // The wedge between the box and the next layer: accept under the curve.
+    if (t.f[layer + 1] + (t.f[layer] - t.f[layer + 1]) * uniform() < unnormalised_pdf(x)) return x;
+    const std::uint64_t bits = next_u64();
+    layer = static_cast<unsigned>(bits & 0xffu);
+    u = static_cast<double>(static_cast<std::int64_t>(bits) >> 11) * 0x1.0p-52;
+    x = u * t.x[layer];
+    if (std::fabs(x) < t.x[layer + 1]) return x;
+  }
 }
 
 }  // namespace tgf::nav

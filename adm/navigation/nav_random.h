@@ -4,9 +4,14 @@
 /// aircraft's errors do not change when others are added.                  Digest T62 [PROPOSED].
 ///
 /// Generator: xoshiro256** (Blackman & Vigna 2018, public domain reference), seeded by
-/// splitmix64 of the mixed key; normals by the Box-Muller transform (both written here rather
-/// than std::normal_distribution, whose algorithm differs between standard libraries).
-/// No allocation; copyable value (32 bytes of state + a cached normal).
+/// splitmix64 of the mixed key; normals by the 256-layer ziggurat of Marsaglia & Tsang (2000,
+/// J. Stat. Software 5(8)), one 64-bit draw per normal on its fast path (99 %), with the layer
+/// index and the abscissa from disjoint bits as Doornik (2005) advises; written here rather
+/// than std::normal_distribution, whose algorithm differs between standard libraries. It is
+/// exact (rejection, Marsaglia's tail beyond r): tests/adm/nav_random_test.cpp checks it against
+/// the normal CDF. It replaced Box-Muller (a log, a sqrt and a sincos per pair: ~140
+/// instructions a normal against ~30), which changed every error model's random sequence.
+/// No allocation; copyable value (32 bytes of state).
 
 #include <cstdint>
 #include <string_view>
@@ -24,9 +29,8 @@ class NavRandom {
   double normal();   ///< N(0, 1)
 
  private:
+  double normal_outside_box(unsigned layer, double u, double x);
   std::uint64_t s_[4];
-  double cached_ = 0;
-  bool has_cached_ = false;
 };
 
 /// Model ids for NavRandom (one stream each).

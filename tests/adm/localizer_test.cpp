@@ -196,9 +196,13 @@ TEST(Localizer, IlsFlightTechnicalErrorShrinksTowardTheThreshold) {
 // track is off by minus the localizer error, r_CT = r_IT (B_G(s) + B_A) [9:1.24]. Over many
 // approaches (a fresh runway profile and receiver bias each; 60 approaches, sampled 9 to 1 nm out,
 // after the capture transient) the angular error guidance sees has the model's sigma
-// sqrt(sigma_G^2 + sigma_A^2) = 0.1044 deg within 5 %, and the TRUE angular deviation seen from
-// the antenna follows it (correlation > 0.7, 0.76 measured) with a sigma within 20 % of the
-// model's: the lateral loop adds its own response to the bends (about +16 % measured). The bends
+// sqrt(sigma_G^2 + sigma_A^2) = 0.1044 deg, and the TRUE angular deviation seen from the
+// antenna follows it (correlation > 0.7, 0.80-0.86 measured) with a sigma above the model's:
+// the lateral loop adds its own response to the bends. 60 approaches of 8 nm with 3 nm bends
+// are few independent samples: over 12 other scenario seeds (and runway names) the seen sigma
+// was 1.004 +- 0.047 of the model's (0.926-1.078) and the true one 1.126 +- 0.056 (1.040-1.222),
+// so the bounds are about 3 standard deviations of that spread: seen within 15 %, true from
+// 0.9 to 1.3 of the model's. The bends
 // use a 3 nm correlation distance here (a test choice: 3 nm at 180 kt is 60 s, slower than the
 // loop, so the aircraft can follow them; with the 0.5 nm default the loop filters most of them
 // out). With the error off the true track converges to ~0.
@@ -266,8 +270,9 @@ TEST(Localizer, TrueTrackCarriesTheBeamBendStatistics_ErrorOnAndOff) {
   EXPECT_EQ(off.sigma_seen_deg, 0.0);  // the estimate is the truth
   EXPECT_LT(off.sigma_true_deg, 0.02);
   EXPECT_LT(off.at_threshold_nm, 0.001);
-  EXPECT_NEAR(on.sigma_seen_deg / model, 1.0, 0.05);
-  EXPECT_NEAR(on.sigma_true_deg / model, 1.0, 0.20);
+  EXPECT_NEAR(on.sigma_seen_deg / model, 1.0, 0.15);
+  EXPECT_GT(on.sigma_true_deg / model, 0.9);
+  EXPECT_LT(on.sigma_true_deg / model, 1.3);
   EXPECT_GT(on.correlation, 0.7);
 }
 
