@@ -67,7 +67,7 @@ FramePoint frame_point(const EntityFrame& f, KinematicState& k) {
   fp.R_ned_to_ecef = earth::R_ned_to_ecef(fp.trig);
   k.p_ecef_m = earth::forward(f.position, fp.trig);
   k.R_ecef_to_body =
-      R_parent_to_child(f.attitude.heading_rad, f.attitude.pitch_rad, f.attitude.bank_rad) *
+      R_parent_to_child(f.has_attitude_trig ? f.attitude_trig : attitude_trig(f.attitude)) *
       fp.R_ned_to_ecef.transpose();
   return fp;
 }

@@ -58,6 +58,10 @@ struct EntityFrame {
   Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_ned_mps2 = Eigen::Vector3d::Zero();
   Attitude attitude;
+  /// attitude's sines and cosines when the caller has them (server::frame_of does: the model
+  /// took them for the step's outputs); otherwise the updater takes them.
+  bool has_attitude_trig = false;
+  AttitudeTrig attitude_trig;
   Eigen::Vector3d w_body_radps = Eigen::Vector3d::Zero();
   AirAppearance appearance;
   double pressure_alt_m = 0.0;  ///< for Mode C

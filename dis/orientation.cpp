@@ -10,10 +10,19 @@
 
 namespace tgf::dis {
 
+AttitudeTrig attitude_trig(const Attitude& att) {
+  return {std::sin(att.heading_rad), std::cos(att.heading_rad), std::sin(att.pitch_rad),
+          std::cos(att.pitch_rad),   std::sin(att.bank_rad),    std::cos(att.bank_rad)};
+}
+
 Eigen::Matrix3d R_parent_to_child(double yaw_rad, double pitch_rad, double roll_rad) {
-  const double cy = std::cos(yaw_rad), sy = std::sin(yaw_rad);
-  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
-  const double cr = std::cos(roll_rad), sr = std::sin(roll_rad);
+  return R_parent_to_child(attitude_trig(Attitude{yaw_rad, pitch_rad, roll_rad}));
+}
+
+Eigen::Matrix3d R_parent_to_child(const AttitudeTrig& t) {
+  const double cy = t.cos_heading, sy = t.sin_heading;
+  const double cp = t.cos_pitch, sp = t.sin_pitch;
+  const double cr = t.cos_bank, sr = t.sin_bank;
   Eigen::Matrix3d R;
   R << cp * cy, cp * sy, -sp,                                   //
       sr * sp * cy - cr * sy, sr * sp * sy + cr * cy, sr * cp,  //

@@ -31,9 +31,19 @@ struct DisEuler {
   double phi_rad = 0.0;    ///< (-pi, pi]
 };
 
+/// The sines and cosines of a heading, pitch and bank, for a caller that has them already.
+struct AttitudeTrig {
+  double sin_heading = 0.0, cos_heading = 1.0;
+  double sin_pitch = 0.0, cos_pitch = 1.0;
+  double sin_bank = 0.0, cos_bank = 1.0;
+};
+AttitudeTrig attitude_trig(const Attitude& att);
+
 /// 3-2-1 rotation matrix for yaw a, pitch b, roll c: rotates parent components into child
 /// components (rows are the child axes in the parent frame).
 Eigen::Matrix3d R_parent_to_child(double yaw_rad, double pitch_rad, double roll_rad);
+/// The same from the angles' sines and cosines (the same bits when they are std::sin/cos's).
+Eigen::Matrix3d R_parent_to_child(const AttitudeTrig& t);
 /// Its inverse: 3-2-1 angles of a rotation matrix (gimbal-lock rule above).
 void euler_321(const Eigen::Matrix3d& R_parent_to_child, double& yaw_rad, double& pitch_rad,
                double& roll_rad);

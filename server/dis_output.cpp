@@ -55,10 +55,14 @@ dis::EntityFrame frame_of(const Flight& f, const dynamics::Environment& env,
   // On the runway the fuselage is on its wheels: level in the roll (C_L = 0 would show the
   // zero-lift attitude, nose down), nose up from the rotation on.
   if (ac.on_ground()) alpha = std::max(0.0, alpha);
-  frame.attitude = {x.psi_rad, x.gamma_rad + alpha * std::cos(x.phi_rad), x.phi_rad};
+  frame.attitude = {x.psi_rad, x.gamma_rad + alpha * d.cos_phi, x.phi_rad};
+  // derive_motion took psi's and phi's sines: only the pitch's are new.
+  frame.has_attitude_trig = true;
+  frame.attitude_trig = {d.sin_psi, d.cos_psi, std::sin(frame.attitude.pitch_rad),
+                         std::cos(frame.attitude.pitch_rad), d.sin_phi, d.cos_phi};
   // Body rates of a coordinated turn: yaw rate resolved through the bank, plus the roll rate.
-  frame.w_body_radps = k * Eigen::Vector3d(x.p_radps, d.turn_rate_radps * std::sin(x.phi_rad),
-                                           d.turn_rate_radps * std::cos(x.phi_rad));
+  frame.w_body_radps =
+      k * Eigen::Vector3d(x.p_radps, d.turn_rate_radps * d.sin_phi, d.turn_rate_radps * d.cos_phi);
   frame.appearance.frozen = ctx.frozen;
   frame.appearance.landing_gear_extended = u.gear_down;  // the gear flown in the last step
   frame.appearance.weight_on_wheels = ac.on_ground();

@@ -25,6 +25,10 @@ DerivedMotion motion(const perf::AircraftType& type, const atmosphere::Condition
   // Only psi_dot is used here, and it depends on lift alone: no drag coefficient needed.
   const AeroInputs aero{u.thrust_N, u.cl, 0.0, air.rho_kgpm3, type.wing_area_m2};
   const PathTrig trig{sin_gamma, cos_gamma, std::sin(x.phi_rad), std::cos(x.phi_rad)};
+  m.sin_psi = sin_psi;
+  m.cos_psi = cos_psi;
+  m.sin_phi = trig.sin_phi;
+  m.cos_phi = trig.cos_phi;
   m.turn_rate_radps =
       flight_path_rates(path, trig, x.mass_kg, airframe_forces(x.tas_mps, aero),
                         gradient_factors(sin_psi, cos_psi, wind.dnorth_dh_ps, wind.deast_dh_ps))

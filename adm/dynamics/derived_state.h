@@ -48,6 +48,9 @@ struct DerivedMotion {
   double turn_rate_radps = 0.0;                         ///< psi_dot, + turning right [rad/s]
   double vertical_speed_mps = 0.0;                      ///< h_dot, + climbing [m/s]
   Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();  ///< ground velocity, NED [m/s]
+  /// std::sin / std::cos of the state's psi and phi, taken for the terms above (the DIS
+  /// attitude shares them).
+  double sin_psi = 0.0, cos_psi = 1.0, sin_phi = 0.0, cos_phi = 1.0;
 };
 DerivedMotion derive_motion(const perf::AircraftType& type, const Environment& env,
                             const Controls& u, const AircraftState& x) noexcept;

@@ -81,6 +81,35 @@ TEST_F(DisOutputTest, FrameRatesFollowThePaceAndFlagsFollowTheRunState) {
   EXPECT_FALSE(frame_of(*f, env, {.sim_time_s = 18.0}).transponder.ident);
 }
 
+// frame_of hands the updater the sines and cosines derive_motion took for the state's heading
+// and bank (and the pitch's): they must be the bits std::sin/cos give for the frame's attitude,
+// in a climbing turn where none of the angles is 0.
+TEST_F(DisOutputTest, FrameAttitudeTrigIsTheTrigOfTheFrameAttitude) {
+  auto f = test::cruising_a320(traffic, "KLM2", 1, env);
+  f->aircraft.command_heading(f->aircraft.state().psi_rad + 1.5, control::TurnDirection::right);
+  f->aircraft.command_altitude(f->aircraft.state().position.h_m + 2000.0);
+  int checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    f->aircraft.step(env);
+    const dis::EntityFrame fr = frame_of(*f, env, {});
+    ASSERT_TRUE(fr.has_attitude_trig);
+    const dis::AttitudeTrig want = dis::attitude_trig(fr.attitude);
+    EXPECT_EQ(fr.attitude_trig.sin_heading, want.sin_heading);
+    EXPECT_EQ(fr.attitude_trig.cos_heading, want.cos_heading);
+    EXPECT_EQ(fr.attitude_trig.sin_pitch, want.sin_pitch);
+    EXPECT_EQ(fr.attitude_trig.cos_pitch, want.cos_pitch);
+    EXPECT_EQ(fr.attitude_trig.sin_bank, want.sin_bank);
+    EXPECT_EQ(fr.attitude_trig.cos_bank, want.cos_bank);
+    // The updater's ECEF attitude is then the one it would build from the angles.
+    dis::EntityFrame plain = fr;
+    plain.has_attitude_trig = false;
+    EXPECT_EQ(dis::EntityUpdater::kinematics(fr).R_ecef_to_body,
+              dis::EntityUpdater::kinematics(plain).R_ecef_to_body);
+    checked += std::abs(fr.attitude.bank_rad) > 0.1 && std::abs(fr.attitude.pitch_rad) > 0.01;
+  }
+  EXPECT_GT(checked, 10);  // the turn and the climb were flown
+}
+
 TEST_F(DisOutputTest, SendsWhatEachWorkerEncodedThenTheDeactivation) {
   DisOutput out(to_receiver(true), 2);
   ASSERT_TRUE(out.enabled());
