@@ -11,15 +11,12 @@
 #include "server/commands/session_commands.h"
 #include "server/simulation.h"
 #include "tests/server/flight_support.h"
+#include "tests/server/simulation_support.h"
 
 namespace tgf::server {
 namespace {
 
-Command parsed(std::string_view line) {
-  ParseResult r = parse_command(line);
-  if (const auto* e = std::get_if<ParseError>(&r)) ADD_FAILURE() << line << ": " << e->message;
-  return std::get<Command>(r);
-}
+using test::parsed;
 
 /// A fresh simulation in fast time without DIS, with the nav data (KJFK/04L for ILS), KLM123
 /// (unless the example creates it), the route waypoints and a route to capture.

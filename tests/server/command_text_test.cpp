@@ -9,17 +9,12 @@
 
 #include "server/command_parser.h"
 #include "server/command_spec.h"
+#include "tests/server/simulation_support.h"
 
 namespace tgf::server {
 namespace {
 
-Command parsed(std::string_view line) {
-  ParseResult r = parse_command(line);
-  EXPECT_TRUE(std::holds_alternative<Command>(r))
-      << line << " -> "
-      << (std::holds_alternative<ParseError>(r) ? std::get<ParseError>(r).message : "");
-  return std::holds_alternative<Command>(r) ? std::get<Command>(r) : Command{Quit{}};
-}
+using test::parsed;
 
 TEST(CommandText, CanonicalLines) {
   EXPECT_EQ(to_text(parsed("cre klm1,a320,N52.3,W004.5,90,FL240,280")),

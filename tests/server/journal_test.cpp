@@ -20,6 +20,7 @@
 #include "server/simulation.h"
 #include "server/state_digest.h"
 #include "tests/server/flight_support.h"
+#include "tests/server/simulation_support.h"
 
 namespace tgf::server {
 namespace {
@@ -43,11 +44,7 @@ struct TempDir {
   fs::path path;
 };
 
-Command parsed(std::string_view line) {
-  ParseResult r = parse_command(line);
-  if (const auto* e = std::get_if<ParseError>(&r)) ADD_FAILURE() << line << ": " << e->message;
-  return std::get<Command>(r);
-}
+using test::parsed;
 
 std::unique_ptr<Simulation> small_simulation() {
   SimulationConfig c;

@@ -24,14 +24,7 @@ namespace {
 
 using tgf::test::g_allocations;
 
-#ifdef __SANITIZE_ADDRESS__
-constexpr bool kAllocationsCounted = false;  // ASan owns operator new
-#else
-constexpr bool kAllocationsCounted = true;
-#endif
-
 TEST(JournaledTick, TicksThatWriteTimeRecordsAllocateNothing) {
-  if (!kAllocationsCounted) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   auto types = std::make_shared<perf::TypeCatalog>();
   for (auto& t : perf::load_fleet_directory(TGF_SOURCE_DIR "/config/aircraft"))
     types->add(std::move(t));

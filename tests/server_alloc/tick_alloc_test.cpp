@@ -30,18 +30,11 @@ using units::deg_to_rad;
 using units::ft_to_m;
 using units::kt_to_mps;
 
-#ifdef __SANITIZE_ADDRESS__
-constexpr bool kAllocationsCounted = false;  // ASan owns operator new
-#else
-constexpr bool kAllocationsCounted = true;
-#endif
-
 void expect_ok(const Reply& r, const std::string& what) {
   EXPECT_TRUE(r.ok) << what << ": " << r.message;
 }
 
 TEST(SimulationTick, WarmTicksAllocateNothingRunningAndPaused) {
-  if (!kAllocationsCounted) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   auto types = std::make_shared<perf::TypeCatalog>();
   for (auto& t : perf::load_fleet_directory(TGF_SOURCE_DIR "/config/aircraft"))
     types->add(std::move(t));
