@@ -237,8 +237,8 @@ class Aircraft {
   /// to the approach speed there, and the energy gradients choose flaps, speed brakes and gear.
   const vertical::ApproachGuidance& approach_guidance() const { return approach_; }
   /// Guidance seam for the distance along a filed route to the threshold (10.7) [m]; NaN (the
-  /// default, and after each glide-slope capture) for the vectored distance of 10.8-10.9. No
-  /// caller feeds it yet: every approach uses the vectored distance (issue 11, point 2).
+  /// default, and after each glide-slope capture) for the vectored distance of 10.8-10.9.
+  /// RouteGuidance::update feeds it each tick (NaN unless a route leads to the localizer).
   void set_route_distance_to_runway(double x_m) noexcept { route_to_go_m_ = x_m; }
   /// The speed brakes of the approach energy management are out (seed 10.1.3 triggers 2, 4).
   bool approach_speed_brakes() const { return approach_brakes_; }

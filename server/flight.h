@@ -64,8 +64,9 @@ struct Flight {
   std::string runway;  ///< "KJFK/22R" for an aircraft created on a runway, else empty
   /// ORIG and DEST as given (BlueSky's FMS bookkeeping; POS reports them).
   std::string origin, destination;
-  /// DEST to an airport: the ILS clearance is given when the route's localizer leg becomes
-  /// active (Simulation::engage_destination_approaches, between ticks).
+  /// DEST to an airport: the ILS clearance is given 30 nm along the route from the threshold
+  /// or when the route's localizer leg becomes active (Simulation::engage_destination_approaches,
+  /// between ticks).
   bool approach_on_final = false;
   /// ATALT/ATSPD/ATDIST conditions pending on this aircraft (conditional_commands.h).
   std::vector<PendingCondition> conditions;

@@ -1,8 +1,11 @@
 #include "adm/guidance/route_guidance.h"
 
 #include <cmath>
+#include <limits>
 
 #include "adm/guidance/lateral/route_stations.h"
+#include "adm/guidance/vertical/approach_energy.h"
+#include "adm/guidance/vertical/route_distance.h"
 #include "core/error.h"
 
 namespace tgf::guidance {
@@ -77,6 +80,21 @@ bool RouteGuidance::localizer_leg_active() const noexcept {
   const int last = static_cast<int>(manager_.route().size()) - 1;
   const Leg& l = manager_.route()[static_cast<std::size_t>(last)];
   return manager_.status().leg == last && l.type == LegType::CF && l.fix.id == loc_->key;
+}
+
+double RouteGuidance::route_distance_to_localizer_m() const noexcept {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  if (!loc_ || manager_.route().size() < 2) return kNone;
+  const GuidanceMode m = manager_.mode();
+  if (m != GuidanceMode::route_following && m != GuidanceMode::automatic_capture) return kNone;
+  const int last = static_cast<int>(manager_.route().size()) - 1;
+  const Leg& l = manager_.route()[static_cast<std::size_t>(last)];
+  if (l.type != LegType::CF || l.fix.id != loc_->key) return kNone;
+  const GuidanceStatus st = manager_.status();
+  if (st.route_complete || st.leg < 0 || st.leg >= last) return kNone;
+  const double r_t = vertical::turn_radius_m(in_.gs_mps, manager_.params().bank_nominal_rad);
+  return vertical::route_distance_to_threshold_m(manager_.route(), st.leg, st.to_go_m, in_.pos,
+                                                 r_t);
 }
 
 void RouteGuidance::kinematics(const Aircraft& ac, const dynamics::Environment& env,
@@ -225,6 +243,8 @@ void RouteGuidance::update(Aircraft& ac, const dynamics::Environment& env) noexc
   else if (!finite)
     ++faults_;
   holding_speed(ac, mode);
+  ac.set_route_distance_to_runway(ac.ils_armed() ? route_distance_to_localizer_m()
+                                                 : std::numeric_limits<double>::quiet_NaN());
   prev_mode_ = mode;
 }
 

@@ -24,6 +24,10 @@
 /// With ils_error on the glide slope is perturbed too: each update on the localizer feeds the
 /// ILS glide-slope displacement (nav::IlsGlideSlopeError, the runway's glide-slope bends + the
 /// aircraft's receiver bias) to Aircraft::set_glide_slope_error (0 elsewhere).
+/// Cleared for the ILS while following a route that ends on the localizer (the last leg, before
+/// it is active), each update feeds the distance to the threshold along the route (seed 10.7,
+/// vertical/route_distance.h; r_t from the ground speed and the nominal bank) to
+/// Aircraft::set_route_distance_to_runway; otherwise NaN (the vectored distance, 10.8-10.9).
 /// When the localizer leg ends at the threshold the runway course is held (the aircraft's
 /// landing sequence flies the flare and rollout).
 /// Holds (seed 8.3.3; holding_pattern.h): while the manager holds, the aircraft flies at most the
@@ -89,6 +93,10 @@ class RouteGuidance {
   /// Call after every route change (a route not ending on it simply never reaches it).
   void set_localizer(std::optional<Localizer> loc);
   const std::optional<Localizer>& localizer() const { return loc_; }
+  /// Seed 10.7: along the route from the last update's position to the localizer's threshold
+  /// while following (or capturing) a route whose last leg is the localizer and is not yet
+  /// active; NaN otherwise. Allocation-free.
+  double route_distance_to_localizer_m() const noexcept;
   /// True when the last update navigated on the localizer (ILS estimate and ILS FTE).
   bool on_localizer() const { return on_loc_; }
 

@@ -20,6 +20,11 @@ namespace {
 // 3 deg glide slope is 3,180 ft above the threshold (ICAO Doc 8168 places the FAF of a precision
 // approach typically 4-10 nm out).
 constexpr double kFinalFixDistance_m = nm_to_m(10.0);
+// [PROPOSED] A DEST arrival is cleared for its ILS 30 nm along the route from the threshold
+// (the issue 11 case: "30 nm from the threshold, cleared ILS"): beyond the 20 nm cap of eq.
+// 10.4 and the glide slope's coverage, so prepare for approach (seed 10.2) plans the whole
+// energy loss; the route's restrictions stay flown to the final.
+constexpr double kClearanceRange_m = nm_to_m(30.0);
 // [PROPOSED] Below 1 kt the wind does not choose the runway (calm, ICAO Annex 14 reports "calm").
 constexpr double kCalm_mps = kt_to_mps(1.0);
 
@@ -233,9 +238,12 @@ void engage_destination_approaches(SimulationContext& ctx) {
       continue;
     }
     const guidance::GuidanceStatus st = m.status();
-    if (m.mode() != guidance::GuidanceMode::route_following ||
-        st.leg != static_cast<int>(m.route().size()) - 1)
-      continue;
+    const bool on_final = m.mode() == guidance::GuidanceMode::route_following &&
+                          st.leg == static_cast<int>(m.route().size()) - 1;
+    // Cleared as ILS on a route is (route_commands.cpp fly_ils): the route flown to the final,
+    // the energy counted along it (seed 10.7), once it is within kClearanceRange_m.
+    const double x = f.guidance.route_distance_to_localizer_m();
+    if (!on_final && !(std::isfinite(x) && x <= kClearanceRange_m)) continue;
     f.approach_on_final = false;
     try {
       f.aircraft.command_ils(*loc, loc->gs_angle_rad, loc->tch_m);

@@ -6,7 +6,8 @@
 ///
 /// DEST to an airport: the route is extended by a final approach fix on the extended centre
 /// line of the chosen ILS runway (crossed at the glide-slope altitude) and the runway threshold,
-/// flown on the localizer; the ILS clearance follows when the localizer leg becomes active, so
+/// flown on the localizer; the ILS clearance follows 30 nm along the route from the threshold
+/// (or when the localizer leg becomes active), as ILS clears a flight on a route (seed 10.7), so
 /// the aircraft lands and leaves the traffic at the end of its roll (seed 5.2.3). The runway is
 /// the ILS runway with the largest headwind; in calm air (or a tie) the one whose landing course
 /// is closest to the course from the route's last point (or the aircraft) to the airport.

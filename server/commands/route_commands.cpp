@@ -314,10 +314,47 @@ Reply fly_ils(const FlyIls& c, SimulationContext& ctx) {
                         "no runway " + c.runway + " (expected AIRPORT/RWY of the nav data)");
   if (!loc->ils)
     return Reply::error(ErrorCode::rejected, "runway " + loc->key + " has no ILS (nav data)");
+  // On a route (following or capturing it, the localizer not yet its active leg) the route is
+  // kept and ends on the localizer: the aircraft flies its legs and restrictions to the final,
+  // and its approach energy counts the distance along them (seed 10.7). [PROPOSED: a STAR or
+  // transition is flown to the final as filed; ATC vectors (HDG) end the route first.]
+  auto& m = f->guidance.manager();
+  const guidance::GuidanceStatus st = m.status();
+  const int last = static_cast<int>(m.route().size()) - 1;
+  const bool on_route = (m.mode() == guidance::GuidanceMode::route_following ||
+                         m.mode() == guidance::GuidanceMode::automatic_capture) &&
+                        !st.route_complete && st.leg >= 0 &&
+                        !(st.leg == last && m.route()[static_cast<std::size_t>(last)].fix.id ==
+                                                loc->key);
+  const bool ends_on_loc = !m.route().empty() &&
+                           m.route().legs().back().fix.id == loc->key &&
+                           m.route().legs().back().type == guidance::LegType::CF;
   try {  // the aircraft first: a refused clearance changes nothing
+    if (on_route && !ends_on_loc) {
+      guidance::Route check = m.route();  // the localizer leg must append (throws if not)
+      check.append(loc->leg());
+    }
     f->aircraft.command_ils(*loc, loc->gs_angle_rad, loc->tch_m);
   } catch (const Error& e) {
     return Reply::error(ErrorCode::rejected, e.what());
+  }
+  if (on_route) {
+    if (!ends_on_loc) m.append_leg(loc->leg());
+    f->guidance.set_localizer(*loc);
+    const double x = f->guidance.route_distance_to_localizer_m();
+    char b[200];
+    std::snprintf(b, sizeof b, "%s cleared ILS %s course %03.0f: via the route, %s",
+                  c.callsign.c_str(), loc->key.c_str(), rad_to_deg(loc->course_rad),
+                  std::isfinite(x) ? (std::to_string(static_cast<int>(std::lround(m_to_nm(x)))) +
+                                      " nm along it to the threshold")
+                                         .c_str()
+                                   : "the localizer leg next");
+    return Reply::success(
+        b, {{"will_intercept", true},
+            {"via_route", true},
+            {"course_deg", rad_to_deg(loc->course_rad)},
+            {"glide_slope_deg", rad_to_deg(loc->gs_angle_rad)},
+            {"tch_ft", m_to_ft(loc->tch_m)}});
   }
   const double psi = f->aircraft.targets().lateral.psi_d_rad;
   const auto rep = f->guidance.ils_approach(*loc, psi);

@@ -93,6 +93,13 @@ bool RouteManager::append_waypoint(const Waypoint& w) {
   return added;
 }
 
+bool RouteManager::append_leg(Leg l) {
+  const bool added = route_.append(std::move(l));
+  rebuild_candidates();
+  route_complete_ = false;
+  return added;
+}
+
 bool RouteManager::set_constraints(int leg, const Constraints& c) {
   if (leg < 0 || static_cast<std::size_t>(leg) >= route_.size()) return false;
   route_.set_constraints(static_cast<std::size_t>(leg), c);

@@ -96,6 +96,9 @@ class RouteManager {
   void assign_route(Route r);
   /// Appends a TF (or IF) leg, mode unchanged; false when merged with the last fix (zero length).
   bool append_waypoint(const Waypoint& w);
+  /// Appends any leg (an ILS clearance's localizer CF), mode and active leg unchanged; false
+  /// when merged with the last fix. Throws tgf::Error as Route::append.
+  bool append_leg(Leg l);
   /// ADDWPT as the control socket means it: append_waypoint(), and when that made the first leg
   /// of an empty route while the aircraft holds a heading that is NOT an ATC vector (no
   /// hold_heading() since the last route command: a new aircraft, the end of a route), fly to it

@@ -31,7 +31,6 @@ Restriction from_constraints(const guidance::Constraints& c) {
   return r;
 }
 
-namespace {
 double leg_length_m(const guidance::Route& route, std::size_t i) {
   const guidance::Leg& leg = route[i];
   const nav::LatLon& from = route[i - 1].fix.pos;
@@ -44,6 +43,8 @@ double leg_length_m(const guidance::Route& route, std::size_t i) {
   }
   return nav::geodesic_inverse(from, leg.fix.pos).s_m;
 }
+
+namespace {
 bool restricted(const guidance::Constraints& c) {
   return c.altitude != guidance::AltitudeConstraint::none || c.cas_max_mps.has_value() ||
          c.mach_max.has_value();

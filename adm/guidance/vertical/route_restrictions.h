@@ -6,6 +6,7 @@
 /// Leg lengths: geodesic between terminators (an RF leg by its arc). Units SI.
 /// Proven by tests/adm/crossing_planner_test.cpp.
 
+#include <cstddef>
 #include <span>
 
 #include "adm/guidance/lateral/route.h"
@@ -15,6 +16,9 @@ namespace tgf::vertical {
 
 /// guidance::Constraints (at / at or above / at or below, a CAS limit) as a Restriction.
 Restriction from_constraints(const guidance::Constraints& c);
+
+/// Length of leg i >= 1 of the route: geodesic from the previous terminator (an RF by its arc).
+double leg_length_m(const guidance::Route& route, std::size_t i);
 
 /// Writes the fixes with a restriction from leg `active_leg` on (its terminator is to_go_m
 /// ahead) into out, in route order, ids = leg indices; returns how many (<= out.size()).
