@@ -240,7 +240,8 @@ class Aircraft {
   /// default, and after each glide-slope capture) for the vectored distance of 10.8-10.9.
   /// RouteGuidance::update feeds it each tick (NaN unless a route leads to the localizer).
   void set_route_distance_to_runway(double x_m) noexcept { route_to_go_m_ = x_m; }
-  /// The speed brakes of the approach energy management are out (seed 10.1.3 triggers 2, 4).
+  /// The speed brakes of the approach energy management are out (seed 10.1.3: triggers 2 and
+  /// 4 before the glide slope, 3 and 4 on it).
   bool approach_speed_brakes() const { return approach_brakes_; }
   /// Navigation seam: the indicated glide path lies this much above the true one [m] (0: none).
   void set_glide_slope_error(double error_m) noexcept {

@@ -64,6 +64,8 @@ vertical::VerticalTarget Aircraft::prepare_for_approach(const dynamics::Environm
   in.descent_cas_mps = targets_.speed.kind == control::SpeedCommand::cas
                            ? std::min(targets_.speed.cas_mps, v_app)
                            : v_app;
+  in.config = control::flap_config(flaps_);
+  in.gear_down = gear_down_;
   const vertical::ApproachGuidanceOutput out = approach_.step(in, model_->dt_s());
   approach_brakes_ = out.devices.speed_brakes;
   return out.vertical;

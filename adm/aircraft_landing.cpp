@@ -168,7 +168,7 @@ bool Aircraft::try_glide_slope_capture(const dynamics::Environment& env) noexcep
   const atmosphere::Conditions c = atmosphere::conditions(x_.position.h_m, env.dT_K);
   flight_phase_ = FlightPhase::approach;
   ils_armed_ = false;
-  approach_.end();  // the landing sequence flies its own devices from here
+  approach_.land();  // the energy management goes on in the landing sequence (10.1.3)
   approach_brakes_ = false;
   route_to_go_m_ = std::numeric_limits<double>::quiet_NaN();
   go_around_ = false;
@@ -216,17 +216,38 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
   const control::Region region = flare ? control::Region::flare : control::Region::approach;
 
   // Devices (10.1.1): the set speeds extend the flaps one step per update, never retracting.
-  // Faster than the desired speed at idle thrust the urgency procedure (Figure 10.3) sets the
-  // next flap below its limit speed, else the speed brakes, and the gear below V_LE; below the
-  // landing gate (kLandingGateHeight) the aircraft configures for landing at the limit speeds.
-  // The gear also comes down past the outer marker (10.1.5) and in the landing configuration.
+  // The energy management of the landing sequence (seed 10.1.3, Figures 10.2/10.3 toward the
+  // threshold, ApproachGuidance::landing_step) raises the urgency when the energy gradient at
+  // idle cannot lose the energy left before the threshold (e_t: V_LD there): the next flap
+  // below its limit speed, else the speed brakes (trigger 4), else the gear below V_LE; it
+  // deploys the speed brakes while well above the glide slope (trigger 3) and retracts them by
+  // (10.6). Below the landing gate (kLandingGateHeight) the aircraft configures for landing at
+  // the limit speeds. The gear also comes down past the outer marker (10.1.5) and in the
+  // landing configuration.
   const auto vmin = control::config_min_speeds(t, g, x_.mass_kg, h, c);
   const control::FlapSpeeds fs = control::flap_speeds(t, x_.mass_kg);
   const double v_le = control::gear_limit_cas_mps(t);
-  const bool urgent = cas > lon_.speed_desired + terminal::kUrgencySpeedExcess_mps &&
-                      lon_.thrust_prev_N <= 1.02 * report_.thrust_idle_N;
+  vertical::EnergyInputs e;
+  e.tas_mps = V;
+  e.cas_mps = cas;
+  e.h_above_runway_m = H;
+  // eg (10.3) at idle whatever the law flies now, as before the capture [PROPOSED].
+  e.thrust_N = std::min(report_.thrust_idle_N, report_.thrust_N);
+  e.drag_N = 0.5 * c.rho_kgpm3 * V * V * t.wing_area_m2 *
+             perf::drag_coefficient(t, control::flap_config(flaps_), report_.cl, gear_down_,
+                                    report_.spoiler_fraction);
+  e.mass_kg = x_.mass_kg;
+  e.cl = report_.cl;
+  e.x_raw_m = std::max(d, 0.0);
+  e.target_tas_mps = atmosphere::cas_to_tas(v_ld_mps_, ils_.elevation_m, env.dT_K);
+  e.above_glide_slope_m =  // the indicated glide path, as the crew sees it
+      h - control::glide_slope_altitude_m(d, ils_.gs_angle_rad, ils_.tch_m, ils_.elevation_m) -
+      gs_error_m_;
+  e.outer_marker_passed = d <= terminal::kOuterMarker_m;
+  const vertical::Devices& dev = approach_.landing_step(e, flaps_, dt);
+  const bool urgent = dev.flap > flaps_ && !flare;  // Figure 10.3: the next flap asked for
   const bool gate = H <= terminal::kLandingGateHeight_m;
-  bool brakes = false;
+  bool brakes = dev.speed_brakes;
   // Desired speed: the approach schedule at the height above the runway (Tables 5.2/5.3), a
   // speed commanded on the slope down to the stabilised height, V_LD in the flare. The schedule
   // never raises the desired speed after capture: it only brings it down to V_LD.
@@ -249,16 +270,16 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
     if (want && device_timer_s_ >= terminal::kFlapStepInterval_s) {
       ++flaps_;
       device_timer_s_ = 0.0;
-    } else if (urgent && !want) {
-      brakes = true;
     }
-  } else if (urgent) {
-    brakes = true;
   }
-  if ((urgent || gate || d <= terminal::kOuterMarker_m || flaps_ == control::kFlapSettings - 1) &&
+  if ((dev.gear_down || gate || d <= terminal::kOuterMarker_m ||
+       flaps_ == control::kFlapSettings - 1) &&
       cas <= v_le)
     gear_down_ = true;
-  if (flare) brakes = false;
+  // Stowed below the stabilised height and in the flare: a stabilised approach is configured
+  // and on speed by then [PROPOSED: Flight Safety Foundation ALAR briefing note 7.1, 1,000 ft].
+  if (flare || H <= terminal::kStabilisedHeight_m) brakes = false;
+  approach_brakes_ = brakes;
   const perf::Config cfg = control::flap_config(flaps_);
 
   // Inside the flown configuration's speeds: its minimum speed, and its limit speed (less a

@@ -87,6 +87,7 @@ struct EnergyRun {
   double first_x_nm = -1;          ///< distance remaining the first step used
   int brakes_out = 0, brakes_in = 0;  ///< speed-brake deployments and retractions
   int vs_reversals = 0;  ///< descent -> level -> descent alternations before capture
+  int level_offs = 0;    ///< levels held 10 s after a descent, before capture
   double worst_climb_fpm = 0;  ///< highest climb rate before capture
 };
 
@@ -95,7 +96,7 @@ struct EnergyRun {
 EnergyRun fly(Arrival& a) {
   EnergyRun r;
   Aircraft& ac = a.ac;
-  bool brakes = false, descended = false, level = false;
+  bool brakes = false, descended = false, level = false, counted = false;
   double level_s = 0;
   for (int i = 0; i < 2400; ++i) {
     a.tick();
@@ -130,18 +131,22 @@ EnergyRun fly(Arrival& a) {
     if (fpm < -300.0) {
       if (level && descended) ++r.vs_reversals;
       descended = true;
-      level = false;
+      level = counted = false;
       level_s = 0;
     } else if (std::abs(fpm) < 100.0) {
       level_s += kDt_s;
       if (level_s >= 10.0) level = true;
+      if (level && descended && !counted) {
+        ++r.level_offs;
+        counted = true;
+      }
     }
   }
   std::printf("%s: x0 %.2f nm, capture %d at %.2f nm, %.1f kt (schedule %.1f), dev %.0f ft, "
-              "brakes out %d in %d, reversals %d, worst climb %.0f fpm\n",
+              "brakes out %d in %d, reversals %d, level-offs %d, worst climb %.0f fpm\n",
               a.ac.model().type().code.c_str(), r.first_x_nm, r.captured, r.capture_d_nm,
               r.capture_cas_kt, r.approach_cas_kt, r.capture_dev_ft, r.brakes_out, r.brakes_in,
-              r.vs_reversals, r.worst_climb_fpm);
+              r.vs_reversals, r.level_offs, r.worst_climb_fpm);
   return r;
 }
 
@@ -150,13 +155,19 @@ EnergyRun fly(Arrival& a) {
 // the final segment); at the capture the CAS within 10 kt of the approach schedule
 // (Tables 5.2/5.3, the issue's "reaches the glide slope at the approach speed"); at most one
 // descent -> level -> descent reversal; never a climb above 300 ft/min.
-void expect_energy_lost(const EnergyRun& r, double above_slope_ft = 50.0) {
+// Tolerances reached by every case (issue 11): from below or level, at most 60 ft under the
+// slope (the capture lead, kGlideSlopeCaptureLead, takes it a few seconds before the slope
+// reaches the aircraft), never more than 10 ft above it; the CAS within 2 kt of the schedule;
+// one level-off (the level segment into the slope), no descent -> level -> descent reversal.
+void expect_energy_lost(const EnergyRun& r) {
   ASSERT_TRUE(r.captured) << "never captured the glide slope";
   EXPECT_LE(r.capture_d_nm, 3.9 + 3.0 + 0.5);
   EXPECT_GE(r.capture_d_nm, 3.0);
-  EXPECT_LE(r.capture_dev_ft, above_slope_ft) << "captured from well above the slope";
-  EXPECT_NEAR(r.capture_cas_kt, r.approach_cas_kt, 10.0);
-  EXPECT_LE(r.vs_reversals, 1);
+  EXPECT_LE(r.capture_dev_ft, 10.0) << "captured from above the slope";
+  EXPECT_GE(r.capture_dev_ft, -60.0) << "captured far below the slope";
+  EXPECT_NEAR(r.capture_cas_kt, r.approach_cas_kt, 2.0);
+  EXPECT_EQ(r.vs_reversals, 0);
+  EXPECT_LE(r.level_offs, 1);
   EXPECT_LE(r.worst_climb_fpm, 300.0);
 }
 
@@ -165,13 +176,14 @@ void expect_energy_lost(const EnergyRun& r, double above_slope_ft = 50.0) {
 // clean idle descent (L/D ~ 17) sheds, so the speed brakes come out at once (10.1.3 trigger 2)
 // and the urgency adds the gear below V_LE and the flaps below their limit speeds (Figure 10.3).
 // By the pilots' rule of thumb (3 nm per 1,000 ft plus 1 nm per 10 kt to lose) it needs about
-// 43 nm: it is still about 160 ft above the slope at Q, where it captures it from above at the
-// approach speed (the planner's path is bounded by its clean-polar idle-with-brakes angle), so
-// here the band is 200 ft and the speed brakes stay out to the capture.
+// 43 nm. It used to reach the slope 158 ft above it at Q: the crossing planner capped its
+// descent rate at the clean idle-with-brakes angle (about 1,100 ft/min at 169 kt) although by
+// 10 nm it flew flaps full, gear down and speed brakes out; with the cap in the configuration
+// flown (PlannerInput::config) it descends below the slope before Q and meets it from below.
 TEST(ApproachEnergyFlight, HighAndFastA320StraightInDeploysSpeedBrakesAndCapturesAtQ) {
   Arrival a(type("A320"), 30.0, 0.0, 0.0, 11000.0, 300.0);
   const EnergyRun r = fly(a);
-  expect_energy_lost(r, 200.0);
+  expect_energy_lost(r);
   // Straight in, inside the wedge: the straight-line distance to the threshold (Figure 10.5).
   EXPECT_NEAR(r.first_x_nm, 30.0, 0.1);
   EXPECT_GE(r.brakes_out, 1) << "the speed brakes never came out";
@@ -238,6 +250,67 @@ TEST(ApproachEnergyFlight, LowArrivalKeepsItsClearedAltitudeUntilTheSlope) {
   }
   EXPECT_EQ(a.ac.phase(), FlightPhase::approach);
   EXPECT_GE(m_to_ft(lowest - a.loc.elev_m), 3000.0 - 60.0);
+}
+
+// Seed 10.1.3 triggers 3 and 4 on the glide slope: an A320 on the localizer 6 nm out (inside
+// Q, so it captures the slope from above at once), 740 ft above the slope (the slope is 1,960 ft
+// above the threshold there: 6 nm x tan 3 deg + 50 ft TCH) at the approach speed. The energy
+// management of the landing sequence deploys the speed brakes while it is more than 300 ft
+// (kWellAboveGlideSlope) above the slope (trigger 3), and whenever the urgency procedure
+// (Figures 10.2/10.3 toward the threshold) finds the idle gradient too shallow for the energy
+// left (trigger 4: the dive to the slope accelerates it from 183 to 208 kt), until (10.6)
+// retracts them; below 1,000 ft above the runway they are stowed. The older rule (only when
+// faster than the desired speed at idle) left them in at the capture.
+TEST(ApproachEnergyFlight, OnTheSlopeSpeedBrakesFollowTriggers3And4) {
+  const perf::AircraftType& t = type("A320");
+  const double h_agl_ft = 1960.0 + 740.0;
+  const double cas_kt = mps_to_kt(control::approach_schedule_cas_mps(
+      t, test::global_params(), ft_to_m(h_agl_ft), t.m_ref_kg));
+  Arrival a(t, 6.0, 0.0, 0.0, h_agl_ft, cas_kt);
+  int out = 0, in = 0, wrong = 0, by_urgency = 0;
+  bool sb = false, captured = false;
+  double first_in_dev_ft = -1, last_in_s = 0;
+  for (int i = 0; i < 600 && a.ac.phase() != FlightPhase::rollout; ++i) {
+    a.tick();
+    if (a.ac.phase() != FlightPhase::approach) continue;
+    if (!captured) {
+      EXPECT_LE(i, 4) << "captured from above inside Q at once";
+      EXPECT_TRUE(a.ac.approach_speed_brakes()) << "trigger 3 at the capture";
+    }
+    captured = true;
+    const double dev_ft = m_to_ft(a.ac.glide_slope_deviation_m());
+    const double h_ft = m_to_ft(a.ac.state().position.h_m - a.loc.elev_m);
+    const bool now = a.ac.approach_speed_brakes();
+    const bool urgency = a.ac.approach_guidance().energy().urgency_brakes();
+    if (std::getenv("TGF_ENERGY_TRACE"))
+      std::printf("t %.1f d %.2f dev %.0f sb %d urg %d cas %.1f flap %d\n", i * kDt_s,
+                  -a.ac.distance_past_threshold_m() / 1852.0, dev_ft, now, urgency,
+                  mps_to_kt(a.cas_mps()), control::flap_setting(a.ac.config()));
+    EXPECT_EQ(a.ac.last_step().spoiler_fraction, now ? 1.0 : 0.0);
+    if (now && !sb) ++out;
+    if (!now && sb) {
+      ++in;
+      if (first_in_dev_ft < 0) first_in_dev_ft = dev_ft;
+      last_in_s = i * kDt_s;
+    }
+    if (now && urgency && dev_ft < 285.0) ++by_urgency;
+    sb = now;
+    // What the triggers ask, with one evaluation period (1 s) of lag: 15 ft of altitude change.
+    const bool t3 = dev_ft > 300.0;
+    const bool want = (t3 || urgency) && h_ft > 1000.0;
+    const bool band = std::abs(dev_ft - 300.0) < 15.0 || std::abs(h_ft - 1000.0) < 15.0;
+    if (now != want && !band) ++wrong;
+  }
+  ASSERT_TRUE(captured);
+  std::printf("triggers 3/4 on the slope: out %d, in %d, first in at %.0f ft above the slope, "
+              "urgency steps with brakes %d, last in at %.1f s\n",
+              out, in, first_in_dev_ft, by_urgency, last_in_s);
+  EXPECT_GE(out, 1);
+  EXPECT_EQ(in, out);
+  EXPECT_NEAR(first_in_dev_ft, 300.0, 20.0) << "trigger 3 ends within the slope's 300 ft";
+  EXPECT_GT(by_urgency, 0) << "trigger 4 never acted";
+  EXPECT_EQ(wrong, 0) << "speed brakes not as triggers 3 and 4 say";
+  EXPECT_FALSE(a.ac.approach_speed_brakes());
 }
 
 }  // namespace

@@ -124,7 +124,12 @@ class ApproachEnergyManager {
 
   /// One step of dt seconds; evaluates every kEvaluatePeriod_s. noexcept, allocation-free.
   const Devices& step(const EnergyInputs& in, double dt_s) noexcept;
+  /// The flap the aircraft flies (its own flap sequence extends them): the urgency's "next
+  /// flap" of Figure 10.3 is the one after it.
+  void set_flap_flown(int flap) noexcept { dev_.flap = flap; }
   const Devices& devices() const { return dev_; }
+  /// The speed brakes are out by the urgency procedure (trigger 4) until (10.6) retracts them.
+  bool urgency_brakes() const { return urgency_brakes_; }
   const EnergyDecision& last_decision() const { return last_; }
   const FlapSpeeds& speeds() const { return speeds_; }
 

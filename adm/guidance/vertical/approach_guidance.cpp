@@ -31,6 +31,20 @@ void ApproachGuidance::end() noexcept {
   high_ = descending_ = fix_brakes_ = false;
 }
 
+void ApproachGuidance::land() noexcept {
+  energy_.set_state(ApproachState::landing);
+  planner_.reset();
+  active_ = false;
+  high_ = descending_ = fix_brakes_ = false;
+}
+
+const Devices& ApproachGuidance::landing_step(const EnergyInputs& in, int flap_flown,
+                                              double dt_s) noexcept {
+  energy_.set_flap_flown(flap_flown);
+  dev_ = energy_.step(in, dt_s);
+  return dev_;
+}
+
 ApproachGuidanceOutput ApproachGuidance::step(const ApproachGuidanceInput& in,
                                               double dt_s) noexcept {
   if (!active_) return {};
@@ -55,6 +69,8 @@ ApproachGuidanceOutput ApproachGuidance::step(const ApproachGuidanceInput& in,
     p.dT_K = in.dT_K;
     p.descent_cas_mps = in.descent_cas_mps;
     p.descent_mach = in.descent_mach;
+    p.config = in.config;
+    p.gear_down = in.gear_down;
     p.fixes = std::span<const PlannedFix>(q.data(), q.size());
     out.vertical = planner_.step(p);
     // Trigger 2: (10.4) toward the fix against (10.3) clean at idle.

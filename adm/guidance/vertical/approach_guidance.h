@@ -48,6 +48,8 @@ struct ApproachGuidanceInput {
   double q_cas_mps = 0;           ///< the approach speed at Q (Table 5.2/5.3)
   double threshold_tas_mps = 0;   ///< TAS of the final approach speed at the threshold (10.4)
   double descent_cas_mps = 0, descent_mach = 0;  ///< the descent speed before the restriction
+  perf::Config config = perf::Config::clean;     ///< flaps flown (PlannerInput::config)
+  bool gear_down = false;
 };
 
 struct ApproachGuidanceOutput {
@@ -69,8 +71,15 @@ class ApproachGuidance {
 
   /// The ILS clearance: prepare for approach with the flap speeds of this mass.
   void begin(double mass_kg) noexcept;
-  /// Glide slope captured, go-around or a new clearance: back to en route.
+  /// Go-around, vector-off or a new clearance: back to en route.
   void end() noexcept;
+  /// Glide slope captured: the prepare-for-approach descent ends and the energy management
+  /// goes on in the landing sequence (state landing: seed 10.1.3 trigger 3, and the urgency
+  /// of Figures 10.2/10.3 toward the threshold), stepped by landing_step().
+  void land() noexcept;
+  /// One step of the landing sequence (after land()): in.above_glide_slope_m for trigger 3,
+  /// flap_flown the aircraft's flap. Returns the devices it asks for. noexcept, no allocation.
+  const Devices& landing_step(const EnergyInputs& in, int flap_flown, double dt_s) noexcept;
   bool active() const { return active_; }
 
   ApproachGuidanceOutput step(const ApproachGuidanceInput& in, double dt_s) noexcept;

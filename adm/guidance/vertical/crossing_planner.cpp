@@ -44,16 +44,16 @@ void CrossingPlanner::reset() noexcept {
 }
 
 CrossingPlanner::Forces CrossingPlanner::forces(double h_m, double tas_mps, double mass_kg,
-                                                double dT_K) const noexcept {
+                                                double dT_K, perf::Config cfg,
+                                                bool gear_down) const noexcept {
   const perf::AircraftType& t = *type_;
   const atmosphere::Conditions c = atmosphere::conditions(h_m, dT_K);
   const double v = std::max(tas_mps, 1.0);
   const double cl = perf::lift_coefficient(t, mass_kg, v, c.rho_kgpm3);
   Forces f{};
-  f.drag_N = perf::drag_N(t, perf::drag_coefficient(t, perf::Config::clean, cl, false, 0.0), v,
-                          c.rho_kgpm3);
-  f.drag_sb_N = perf::drag_N(t, perf::drag_coefficient(t, perf::Config::clean, cl, false, 1.0), v,
-                             c.rho_kgpm3);
+  f.drag_N = perf::drag_N(t, perf::drag_coefficient(t, cfg, cl, gear_down, 0.0), v, c.rho_kgpm3);
+  f.drag_sb_N =
+      perf::drag_N(t, perf::drag_coefficient(t, cfg, cl, gear_down, 1.0), v, c.rho_kgpm3);
   f.idle_N = perf::descent_thrust_N(t, *g_, h_m, v, dT_K, perf::Config::clean);
   f.climb_N = perf::max_climb_thrust_N(t, h_m, v, dT_K);
   f.weight_N = mass_kg * units::kG0_mps2;
@@ -148,6 +148,8 @@ VerticalTarget CrossingPlanner::step(const PlannerInput& in) noexcept {
   }
   if (current >= 0 && current_hp <= best + kPathSwitch_m) gov = current;
   const Forces here = forces(h, in.tas_mps, in.mass_kg, in.dT_K);
+  // As well as physics allows now: the drag of the configuration flown (see PlannerInput).
+  const Forces now = forces(h, in.tas_mps, in.mass_kg, in.dT_K, in.config, in.gear_down);
   if (tgt[0] > h + kLevelTolerance_m) {
     double hc = tgt[0];
     for (int k = 1; k < n && !in.fixes[k - 1].restriction.altitude.has_ceiling(); ++k) {
@@ -201,7 +203,7 @@ VerticalTarget CrossingPlanner::step(const PlannerInput& in) noexcept {
                                   path_gamma_);
       // As well as physics allows: no steeper than idle with speed brakes (10.10, no margin).
       const double er = std::max(0.0, energy_ratio(in.tas_mps, h, v2[gov], tgt[gov]));
-      const double g_sb = flight_path_angle_rad(here.idle_N, here.drag_sb_N, here.weight_N, er);
+      const double g_sb = flight_path_angle_rad(now.idle_N, now.drag_sb_N, now.weight_N, er);
       const double max_rate = std::max(kMinPathRate_mps, -in.tas_mps * std::sin(g_sb));
       hdot = std::clamp(hdot, -max_rate, -kMinPathRate_mps);
       double vs = -hdot;
@@ -273,7 +275,7 @@ VerticalTarget CrossingPlanner::step(const PlannerInput& in) noexcept {
     const double dd = std::max(0.0, in.fixes[i].distance_m - d_prev);
     double ach = tgt[i];
     if (tgt[i] < hp || tgt[i] > hp) {
-      const Forces f = forces(hp, vp, in.mass_kg, in.dT_K);
+      const Forces f = i == 0 ? now : forces(hp, vp, in.mass_kg, in.dT_K);
       const double er = std::max(0.0, energy_ratio(vp, hp, v2[i], tgt[i]));
       if (tgt[i] < hp) {
         const double g = ground(flight_path_angle_rad(f.idle_N, f.drag_sb_N, f.weight_N, er));

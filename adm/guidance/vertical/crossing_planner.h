@@ -68,6 +68,12 @@ struct PlannerInput {
   /// The speed the aircraft flies in descent when no restriction speed applies (the pilot's
   /// command or its schedule): the CAS below the crossover and the Mach above it.
   double descent_cas_mps = 0, descent_mach = 0;
+  /// The configuration flown now (flaps, gear): "as well as physics allows" (the rate cap of
+  /// step 3 and the prediction's first leg) uses its drag, with the speed brakes out, so an
+  /// aircraft that has extended flaps and gear to lose energy (seed 10.1, Figure 10.3) may also
+  /// descend as steeply as they let it [PROPOSED]. The planned paths stay clean (10.10).
+  perf::Config config = perf::Config::clean;
+  bool gear_down = false;
   std::span<const PlannedFix> fixes;  ///< ahead, in route order
 };
 
@@ -105,7 +111,8 @@ class CrossingPlanner {
   struct Forces {
     double idle_N, drag_N, drag_sb_N, climb_N, weight_N;
   };
-  Forces forces(double h_m, double tas_mps, double mass_kg, double dT_K) const noexcept;
+  Forces forces(double h_m, double tas_mps, double mass_kg, double dT_K,
+                perf::Config cfg = perf::Config::clean, bool gear_down = false) const noexcept;
   double fix_tas_mps(const PlannerInput& in, const Restriction& r, double h_m) const noexcept;
 
   const perf::AircraftType* type_;

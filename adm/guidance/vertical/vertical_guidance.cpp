@@ -67,6 +67,8 @@ void VerticalGuidance::update(Aircraft& ac, const guidance::RouteManager& m,
       pin.descent_mach = type_->average_speeds().m_des;
       break;
   }
+  pin.config = ac.config();
+  pin.gear_down = ac.gear_down();
   pin.fixes = std::span<const PlannedFix>(fixes.data(), static_cast<std::size_t>(n_));
   VerticalTarget v = n_ > 0 ? planner_.step(pin) : VerticalTarget{};
   if (n_ == 0) planner_.reset();
