@@ -430,7 +430,9 @@ constexpr std::array kTable = {
             "aircraft prepares for the approach (seed 10.2): it slows on the approach speed "
             "schedule (a slower SPD stands) and, cleared above the glide slope's altitude 10 nm "
             "out, descends to the slope's altitude 3 nm outside the outer marker by then, with "
-            "speed brakes, flaps and gear as its energy needs, to meet the slope from below.",
+            "speed brakes, flaps and gear as its energy needs, to meet the slope from below. On "
+            "the slope the speed brakes come out while it is more than 300 ft above it or its "
+            "energy to the threshold needs them (seed 10.1.3), never below 1,000 ft.",
     .example = "ILS KLM123 KJFK/04L"}),
   declare<&commands::go_around>({
     .verb = "GOAROUND", .group = "Route",

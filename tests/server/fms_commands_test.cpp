@@ -74,6 +74,28 @@ TEST_F(FmsCommands, DestToAnAirportFliesToItsRunwayAndLands) {
   EXPECT_EQ(run("POS ARR1").code, ErrorCode::unknown_callsign);
 }
 
+// DEST clears the ILS as ILS clears a flight on a route (seed 10.7): 30 nm along the route from
+// the threshold, still on the leg to the final approach fix, with the approach energy measured
+// along the route (the FAF 10 nm out, then the localizer; the turn at the FAF only shortens it).
+TEST_F(FmsCommands, DestClearsTheIlsThirtyMilesOutOnTheRouteDistance) {
+  ASSERT_TRUE(run("CRE ARR1 A320 40.28 -74.15 240 6000 250").ok);
+  ASSERT_TRUE(run("DEST ARR1 KJFK").ok);
+  const Flight* f = flight("ARR1");
+  ASSERT_NE(f, nullptr);
+  EXPECT_FALSE(f->aircraft.ils_armed());
+  sim->tick();
+  sim->tick();
+  ASSERT_TRUE(f->aircraft.ils_armed()) << "not cleared inside 30 nm";
+  EXPECT_EQ(f->guidance.manager().status().leg, 0) << "still on the leg to the FAF";
+  const auto& x = f->aircraft.state().position;
+  const double to_faf_nm = units::m_to_nm(nav::geodesic_inverse(
+      {x.lat_rad, x.lon_rad}, f->guidance.manager().route()[0].fix.pos).s_m);
+  const double got_nm = units::m_to_nm(f->aircraft.approach_guidance().distance_remaining_m());
+  EXPECT_LE(got_nm, to_faf_nm + 10.0 + 0.01);
+  EXPECT_GT(got_nm, to_faf_nm + 10.0 - 1.0);
+  EXPECT_LE(got_nm, 30.0);
+}
+
 // A wind from 211 deg makes 22R the runway (its headwind), though the arrival is from the
 // south-west; DEST to a runway without ILS is refused and changes nothing.
 TEST_F(FmsCommands, DestChoosesTheRunwayByTheWindAndRefusesOneWithoutIls) {

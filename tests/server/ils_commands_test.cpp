@@ -27,7 +27,7 @@ using test::parsed;
 // Glide-slope capture after the prepare-for-approach descent (seed 10.2): at most this far from
 // the slope, and this close to the approach speed schedule (Tables 5.2/5.3).
 constexpr double kCaptureDeviationFt = 60.0;
-constexpr double kCaptureSpeedKt = 5.0;
+constexpr double kCaptureSpeedKt = 2.0;
 
 class IlsCommands : public ::testing::Test {
  protected:
