@@ -136,10 +136,6 @@ inline constexpr double kStabilisedHeight_m = units::ft_to_m(1000.0);
 /// 1 kt/s deceleration of a 3 deg approach with approach flaps, about the idle deceleration the
 /// fleet's polars give on the slope].
 inline constexpr double kApproachSpeedRamp_mps2 = units::kt_to_mps(1.0);
-/// On the glide slope at idle thrust and this much above the desired speed the aircraft needs
-/// drag: the urgency procedure of Figure 10.3 (next flap below its limit speed, else speed
-/// brakes, gear below V_LE) [PROPOSED threshold].
-inline constexpr double kUrgencySpeedExcess_mps = units::kt_to_mps(5.0);
 /// Below this height on the glide slope the aircraft configures for landing at the flap limit
 /// speeds (gear and landing flaps set before the 1,000 ft stabilised-approach gate of seed
 /// 12.11.2 / digest AT-12-27) [PROPOSED].

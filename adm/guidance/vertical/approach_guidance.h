@@ -5,8 +5,9 @@
 ///                                   Seed 10.2 (prepare for approach, 10.1-10.9), 10.3, 10.1.3.
 ///
 /// The aircraft (Aircraft::command_ils .. glide-slope capture) steps it each tick with its
-/// state and the distance remaining to the runway (10.7 along a route, else 10.8-10.9 for a
-/// vectored aircraft). Two parts:
+/// state and the distance remaining to the runway (10.7 along a route, fed by RouteGuidance,
+/// else 10.8-10.9 for a vectored aircraft); from the capture to the flare landing_step() goes on
+/// with the energy manager in its landing state. Two parts:
 ///   - the descent: when the cleared altitude is above the glide slope at its coverage limit
 ///     (kGlideSlopeRange_m; lower, the aircraft meets the slope from below or level at its
 ///     cleared altitude, as a pilot on a vector does), the aircraft is "high": the coverage
