@@ -53,7 +53,10 @@
 /// glide slope holds down to 1,000 ft, kStabilisedHeight; the schedule never raises the desired
 /// speed after capture), always inside the flown configuration's minimum and limit speeds
 /// (Tables 10.1/10.2), flaps by the set speeds (10.1.1, never retracting, one step per update)
-/// and the gear down past the outer marker (10.1.5) or in the landing configuration. Phase
+/// and the gear down past the outer marker (10.1.5) or in the landing configuration; the
+/// approach energy management goes on in its landing state (vertical/approach_guidance.h:
+/// speed brakes by 10.1.3 triggers 3 and 4, the urgency's next flap and gear, none below
+/// 1,000 ft). Phase
 /// flare, Region 10, from the flare height (control::flare_height_m: the seed's quadratic
 /// tangent to the aircraft's glide path, started where it touches down at the aiming point,
 /// at most 100 ft), on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11:
@@ -241,10 +244,11 @@ class Aircraft {
   /// to the approach speed there, and the energy gradients choose flaps, speed brakes and gear.
   const vertical::ApproachGuidance& approach_guidance() const { return approach_; }
   /// Guidance seam for the distance along a filed route to the threshold (10.7) [m]; NaN (the
-  /// default, and after each glide-slope capture) for the vectored distance of 10.8-10.9. No
-  /// caller feeds it yet: every approach uses the vectored distance (issue 11, point 2).
+  /// default, and after each glide-slope capture) for the vectored distance of 10.8-10.9.
+  /// RouteGuidance::update feeds it each tick (NaN unless a route leads to the localizer).
   void set_route_distance_to_runway(double x_m) noexcept { route_to_go_m_ = x_m; }
-  /// The speed brakes of the approach energy management are out (seed 10.1.3 triggers 2, 4).
+  /// The speed brakes of the approach energy management are out (seed 10.1.3: triggers 2 and
+  /// 4 before the glide slope, 3 and 4 on it).
   bool approach_speed_brakes() const { return approach_brakes_; }
   /// Navigation seam: the indicated glide path lies this much above the true one [m] (0: none).
   void set_glide_slope_error(double error_m) noexcept {

@@ -419,13 +419,20 @@ constexpr std::array kTable = {
     .help = "Cleared for the ILS approach and landing on a runway of the nav data: keep the "
             "present heading (the intercept vector, typically 30 deg), capture the localizer, "
             "then the glide slope, slow down with flaps and gear, flare, land and roll out; the "
-            "aircraft is removed at the end of its landing roll, as DEL does. Replaces the "
-            "route. Refused for a runway without an ILS (nav data ils: false). A ROUTE ending "
-            "at an AIRPORT/RWY threshold flies its localizer only. Until the glide slope the "
+            "aircraft is removed at the end of its landing roll, as DEL does. On a vector this "
+            "replaces the route. An aircraft following a route keeps it: the localizer becomes "
+            "its last leg (from the route's last fix to the threshold), the route's legs and "
+            "crossing restrictions are flown to the final, and the distance to go of the "
+            "energy management is measured along them (seed 10.7); HDG ends the route (and the "
+            "clearance). Refused for a runway without an ILS (nav data ils: false). A ROUTE "
+            "ending at an AIRPORT/RWY threshold flies its localizer at the end. Until the glide "
+            "slope the "
             "aircraft prepares for the approach (seed 10.2): it slows on the approach speed "
             "schedule (a slower SPD stands) and, cleared above the glide slope's altitude 10 nm "
             "out, descends to the slope's altitude 3 nm outside the outer marker by then, with "
-            "speed brakes, flaps and gear as its energy needs, to meet the slope from below.",
+            "speed brakes, flaps and gear as its energy needs, to meet the slope from below. On "
+            "the slope the speed brakes come out while it is more than 300 ft above it or its "
+            "energy to the threshold needs them (seed 10.1.3), never below 1,000 ft.",
     .example = "ILS KLM123 KJFK/04L"}),
   declare<&commands::go_around>({
     .verb = "GOAROUND", .group = "Route",
@@ -462,8 +469,9 @@ constexpr std::array kTable = {
             "a final approach fix 10 nm out on the extended centre line of one of its ILS "
             "runways (the one with the most headwind; in calm air the one most in line with the "
             "arrival), crossed at the glide-slope altitude, and the threshold on the localizer; "
-            "on the localizer leg the aircraft is cleared for the ILS, lands and leaves the "
-            "traffic at the end of its roll. AIRPORT/RWY names the runway. A waypoint (or an "
+            "30 nm along the route from the threshold (or on the localizer leg, if later) the "
+            "aircraft is cleared for the ILS as ILS clears a flight on a route, lands and leaves "
+            "the traffic at the end of its roll. AIRPORT/RWY names the runway. A waypoint (or an "
             "airport without an ILS runway) is appended to the route. When it is the route's "
             "only waypoint it is flown to at once (LNAV and VNAV on); a flight on its route goes "
             "on to the fix it flew to.",
