@@ -97,7 +97,7 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
 
     auto add = [&](double t, const Field& at, const std::string& line) {
       const YAML::Mark m = at.node().IsDefined() ? at.node().Mark() : YAML::Mark();
-      s.entries.push_back({t, parse_line(at, line), m.line + 1, m.column + 1, at.path()});
+      s.entries.push_back({t, parse_line(at, line), m.line + 1, m.column + 1, at.path(), {}});
     };
 
     if (const Field wpts = root["waypoints"]) {

@@ -38,7 +38,7 @@ bool all_digits(std::string_view s) {
 }  // namespace
 
 std::string scenario_entry_where(std::string_view source, const ScenarioEntry& e) {
-  std::string out = fmt::format("{}:{}", source, e.line);
+  std::string out = fmt::format("{}:{}", e.source.empty() ? source : e.source, e.line);
   if (e.column > 0) out += fmt::format(":{}", e.column);
   out += ": ";
   if (!e.field.empty()) out += e.field + ": ";
@@ -186,6 +186,11 @@ class Reader {
     }
   }
 
+  // The file an entry names in later messages: its own when a PCALL/CALL/IC read it.
+  static std::string called_source(std::string_view source, int depth) {
+    return depth > 0 ? std::string(source) : std::string{};
+  }
+
   // Drops what the script would run after t (BlueSky's reset clears its stack).
   void drop_after(double t) {
     ++generation_;
@@ -282,7 +287,8 @@ class Reader {
           if (sv.kind == ScriptVerb::Kind::ic && !(c = find_called(sv, source, line_no, depth)))
             return;
           drop_after(t);
-          script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, sv.verb});
+          script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, sv.verb,
+                                     called_source(source, depth)});
           ++run_;
           if (c) call(*c, t, t, depth);
           return;
@@ -302,7 +308,8 @@ class Reader {
         script_.warnings.push_back(fmt::format("{}:{}: {}: {}", source, line_no, g.verb, n));
       if (g.reset) {  // BlueSky's sim.reset(), as RESET: traffic deleted, later lines dropped
         drop_after(t);
-        script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, g.verb});
+        script_.entries.push_back({t, Command{ResetSimulation{}}, line_no, 0, g.verb,
+                                   called_source(source, depth)});
         ++run_;
       }
       for (const std::string& c : g.commands) command(c, t, source, line_no, depth);
@@ -362,7 +369,8 @@ class Reader {
           continue;
         }
         if (const auto* rate = std::get_if<SetRate>(&cmd)) last_rate_ = fmt::format("{}", rate->factor);
-        script_.entries.push_back({t, std::move(cmd), line_no, 0, d.verb});
+        script_.entries.push_back(
+            {t, std::move(cmd), line_no, 0, d.verb, called_source(source, depth)});
         ++run_;
       }
     }

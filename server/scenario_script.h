@@ -36,10 +36,13 @@ struct ScenarioEntry {
   int line = 0;  ///< 1-based line in the source
   int column = 0;     ///< 1-based column of the field in a YAML scenario (0: not known)
   std::string field;  ///< what the command came from: the YAML field path or the .scn verb
+  /// The file the line is in when a PCALL, CALL or IC read it (empty: the scenario's own file).
+  std::string source;
 };
 
 /// "SOURCE:LINE:COLUMN: FIELD: " (column and field when known): where an entry's command came
-/// from, as errors and warnings about it begin.
+/// from, as errors and warnings about it begin. SOURCE is the entry's own file when it has
+/// one (a called file's line), else `source`.
 std::string scenario_entry_where(std::string_view source, const ScenarioEntry& e);
 
 /// A scenario file another one calls (PCALL) or loads (IC): its text and the name messages give.

@@ -103,6 +103,29 @@ TEST(BlueSkyScriptVerbs, PcallMergesATemplateWithParametersAtRelativeTimes) {
       << s.warnings[0];
 }
 
+// A message about a called file's line (a refusal when it runs, a bad argument) names that
+// file and its line, not the file that called it (BlueSky's merge reads the lines from there).
+TEST(BlueSkyScriptVerbs, MessagesNameTheFileTheLineIsIn) {
+  const std::map<std::string, std::string> files{
+      {"proc/arrival.scn",
+       "# template\n"
+       "00:00:00.00>CRE %0 A320 52.0 4.0 090 FL100 250\n"
+       "00:00:10.00>ALT %0 nonsense\n"},
+      {"other.scn", "00:00:00.00>CRE NEW1 A320 52 4 90 FL100 250\n"}};
+  const ScenarioScript s = parse_scenario(
+      "00:00:00.00>CRE KL1 A320 52 4 90 FL200 250\n"
+      "00:00:00.00>PCALL proc/arrival KL11\n"
+      "00:01:00.00>IC other\n",
+      "main.scn", with_files(files));
+  ASSERT_EQ(s.entries.size(), 4u) << s.summary;
+  EXPECT_EQ(scenario_entry_where("main.scn", s.entries[0]), "main.scn:1: CRE: ");
+  EXPECT_EQ(scenario_entry_where("main.scn", s.entries[1]), "proc/arrival.scn:2: CRE: ");
+  EXPECT_EQ(scenario_entry_where("main.scn", s.entries[2]), "main.scn:3: IC: ");
+  EXPECT_EQ(scenario_entry_where("main.scn", s.entries[3]), "other.scn:1: CRE: ");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0].rfind("proc/arrival.scn:3: ALT: ", 0), 0u) << s.warnings[0];
+}
+
 TEST(BlueSkyScriptVerbs, PcallOfItselfStopsAtTheNestingLimit) {
   const std::map<std::string, std::string> files{{"loop.scn", "00:00:00.00>PCALL loop\n"}};
   const ScenarioScript s = parse_scenario("00:00:00.00>PCALL loop\n", "m.scn", with_files(files));
