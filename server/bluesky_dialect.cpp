@@ -367,6 +367,17 @@ DialectResult translate_bluesky(std::string_view command, int& waypoint_counter)
     r.notes.push_back("CRUISESPD flown as SPD from now (BlueSky applies it after a turn)");
     words[0] = "SPD";
     verb = "SPD";
+  } else if (verb == "AT" && words.size() >= 5 &&
+             (upper(words[3]) == "DO" || upper(words[3]) == "STACK")) {
+    // route.py at: `AT acid wp DO/STACK cmd` runs cmd when the waypoint is passed: tgf's
+    // ATWPT. As BlueSky, a command without the aircraft first or second gets it first.
+    std::vector<std::string> w{"ATWPT", words[1], words[2]};
+    const std::string acid = upper(words[1]);
+    if (upper(words[4]) != acid && (words.size() < 6 || upper(words[5]) != acid))
+      w.push_back(words[1]);
+    w.insert(w.end(), words.begin() + 4, words.end());
+    words = std::move(w);
+    verb = "ATWPT";
   } else if (verb == "AT" && (words.size() == 4 || words.size() == 5)) {
     // route.py at: `AT acid wp alt/spd` and `AT acid wp ALT alt` set the restriction at a
     // route waypoint: tgf's CROSS. BlueSky's alt/spd form stores the speed as the altitude

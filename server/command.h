@@ -258,6 +258,12 @@ struct AtDistance {
   double lat_rad = 0.0, lon_rad = 0.0, dist_m = 0.0;
   std::vector<std::string> command;
 };
+/// ATWPT: BlueSky's `AT acid wp DO/STACK command` (route.py at, the waypoint's stack): the
+/// command runs once, when the aircraft's route moves past that waypoint ahead of it.
+struct AtWaypoint {
+  std::string callsign, waypoint;
+  std::vector<std::string> command;
+};
 /// RESET: BlueSky's reset as far as traffic goes: every aircraft deleted (deactivated PDUs), the
 /// wind calm, no deletion area; the clock runs on. In a .scn the script's later lines are
 /// dropped too (scenario_script.h).
@@ -311,7 +317,7 @@ using Command =
                  FlyIls, GoAround, HoldAtFix, SetWind, Pause, Resume, SetRate,
                  ListAircraft, QueryStatus, Help, SetFormat, Authenticate, Quit, SetDestination,
                  SetOrigin, SetLnav, SetVnav, SetAreaBox, SetAreaCircle, SwitchArea,
-                 ResetSimulation, AtAltitude, AtSpeed, AtDistance>;
+                 ResetSimulation, AtAltitude, AtSpeed, AtDistance, AtWaypoint>;
 
 /// True for the commands a control session answers itself (HELP, FORMAT, AUTH, QUIT: scope
 /// session in the command table, command_spec.cpp); they never reach the simulation and are

@@ -520,6 +520,15 @@ constexpr std::array kTable = {
             "distance to the point crosses dist_nm (BlueSky takes a position name too; tgf a "
             "lat lon).",
     .example = "ATDIST KLM123 52.3 4.76 10 SPD KLM123 220"}),
+  declare<&commands::at_waypoint>({
+    .verb = "ATWPT", .group = "Route",
+    .args = {arg<&AtWaypoint::callsign>("callsign", A::callsign),
+             arg<&AtWaypoint::waypoint>("wpt", A::waypoint),
+             arg<&AtWaypoint::command>("command", A::token, kRepeats)},
+    .help = "Conditional command (BlueSky's AT acid wpt DO/STACK command): run the command once "
+            "when the aircraft passes wpt, a waypoint of its route ahead (its active leg "
+            "moves past it, also by a DIRECT beyond it).",
+    .example = "ATWPT KLM123 EEL ALT KLM123 FL100"}),
   // --- environment ---------------------------------------------------------------------------
   declare<&commands::wind>({
     .verb = "WIND", .group = "Environment",

@@ -1,5 +1,6 @@
 #include "server/commands/conditional_commands.h"
 
+#include <algorithm>
 #include <string>
 
 #include "adm/dynamics/derived_state.h"
@@ -24,6 +25,11 @@ double actual(const PendingCondition& c, const Flight& f, const SimulationContex
     }
     case PendingCondition::Kind::distance:
       return nav::geodesic_inverse({x.position.lat_rad, x.position.lon_rad}, c.point).s_m;
+    case PendingCondition::Kind::waypoint: {  // the active leg's index: past the target's leg
+      const guidance::GuidanceStatus st = f.guidance.manager().status();
+      if (st.route_complete) return static_cast<double>(f.guidance.manager().route().size());
+      return static_cast<double>(std::max(st.leg, 0));
+    }
   }
   return 0.0;
 }
@@ -85,6 +91,29 @@ Reply at_distance(const AtDistance& c, SimulationContext& ctx) {
   p.target = c.dist_m;
   p.point = {c.lat_rad, c.lon_rad};
   return add(c.callsign, std::move(p), c.command, ctx, "ATDIST");
+}
+
+Reply at_waypoint(const AtWaypoint& c, SimulationContext& ctx) {
+  Reply error;
+  Flight* f = find_flight(ctx, c.callsign, error);
+  if (!f) return error;
+  const auto& m = f->guidance.manager();
+  const auto& route = m.route();
+  const guidance::GuidanceStatus st = m.status();
+  const int from = st.leg >= 0 ? st.leg : 0;
+  int leg = -1;
+  for (std::size_t i = static_cast<std::size_t>(from); !st.route_complete && i < route.size(); ++i)
+    if (route[i].fix.id == c.waypoint) {
+      leg = static_cast<int>(i);
+      break;
+    }
+  if (leg < 0)  // route.py at: "not found in route"
+    return Reply::error(ErrorCode::rejected,
+                        "ATWPT " + c.callsign + ": " + c.waypoint + " is not on its route ahead");
+  PendingCondition p;
+  p.kind = PendingCondition::Kind::waypoint;
+  p.target = leg + 0.5;
+  return add(c.callsign, std::move(p), c.command, ctx, "ATWPT");
 }
 
 void collect_due_conditions(SimulationContext& ctx, std::vector<DueCommand>& due) {

@@ -1,5 +1,5 @@
 #pragma once
-/// BlueSky's conditional commands ATALT, ATSPD, ATDIST (server/pending_condition.h;
+/// BlueSky's conditional commands ATALT, ATSPD, ATDIST, ATWPT (server/pending_condition.h;
 /// command_spec.cpp has their declarations). The command is checked when given (it must parse,
 /// in BlueSky's form: `KL204 SPD 250` as well as `SPD KL204 250`), runs once when the condition
 /// holds, and is dropped with its aircraft. Tested in tests/server/conditional_commands_test.cpp.
@@ -15,6 +15,7 @@ namespace tgf::server::commands {
 Reply at_altitude(const AtAltitude& c, SimulationContext& ctx);
 Reply at_speed(const AtSpeed& c, SimulationContext& ctx);
 Reply at_distance(const AtDistance& c, SimulationContext& ctx);
+Reply at_waypoint(const AtWaypoint& c, SimulationContext& ctx);
 
 /// The check, between ticks: each condition that holds now is removed from its aircraft and
 /// its command appended to `due` (with its aircraft's callsign and the command text, for the

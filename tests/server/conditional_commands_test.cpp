@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "adm/navigation/geodesy.h"
+#include "server/bluesky_dialect.h"
 #include "server/command_parser.h"
 #include "server/scenario.h"
 #include "server/simulation.h"
@@ -62,6 +64,47 @@ TEST_F(ConditionalCommands, AtdistDeletesTheAircraftAtTheDistance) {
   EXPECT_LT(sim->sim_time_s(), 190.0);
 }
 
+// ATWPT (BlueSky's AT acid wp DO/STACK cmd, route.py at): the command runs when the aircraft
+// passes the waypoint of its route, not before; a waypoint not ahead on the route is refused.
+TEST_F(ConditionalCommands, AtwptRunsTheCommandWhenTheWaypointIsPassed) {
+  ASSERT_TRUE(run("CRE KL4 A320 52 4 90 FL100 250").ok);
+  ASSERT_TRUE(run("DEFWPT CW1 52 4.3").ok);  // 11.1 nm east
+  ASSERT_TRUE(run("DEFWPT CW2 52 4.8").ok);
+  ASSERT_TRUE(run("ADDWPT KL4 CW1").ok);
+  ASSERT_TRUE(run("ADDWPT KL4 CW2").ok);
+  ASSERT_TRUE(run("LNAV KL4 ON").ok);
+  EXPECT_EQ(run("ATWPT KL4 NOWHERE ALT KL4 FL80").code, ErrorCode::rejected);
+  EXPECT_EQ(run("ATWPT KL4 CW1 FLY KL4 AWAY").code, ErrorCode::bad_arg);
+  const Reply r = run("ATWPT KL4 CW1 ALT KL4 FL80");
+  ASSERT_TRUE(r.ok) << r.message;
+  const Flight* f = flight("KL4");
+  ASSERT_EQ(f->conditions.size(), 1u);
+  const nav::LatLon cw1{units::deg_to_rad(52.0), units::deg_to_rad(4.3)};
+  double left_at_fire_m = -1;
+  for (int i = 0; i < 6000 && left_at_fire_m < 0; ++i) {
+    sim->tick();
+    if (f->conditions.empty()) {
+      const auto& p = f->aircraft.state().position;
+      left_at_fire_m = nav::geodesic_inverse({p.lat_rad, p.lon_rad}, cw1).s_m;
+    }
+  }
+  ASSERT_GE(left_at_fire_m, 0.0) << "never fired";
+  EXPECT_LT(units::m_to_nm(left_at_fire_m), 3.0);  // at the waypoint (turn anticipation)
+  EXPECT_NEAR(m_to_ft(f->aircraft.targets().h_m), 8000.0, 1.0);
+}
+
+// BlueSky's forms of it: DO or STACK; the aircraft put first when the command lacks it (the
+// dialect writes its arguments comma-separated, as the parser reads them).
+TEST(ConditionalCommandsDialect, AtDoAndStackAreAtwpt) {
+  int n = 0;
+  EXPECT_EQ(translate_bluesky("HX2 AT WPT10 STACK ALT 95", n).lines,
+            std::vector<std::string>{"ATWPT HX2,WPT10,HX2,ALT,95"});
+  EXPECT_EQ(translate_bluesky("KL204 AT NV DO KL204 VNAV ON", n).lines,
+            std::vector<std::string>{"ATWPT KL204,NV,KL204,VNAV,ON"});
+  EXPECT_EQ(translate_bluesky("AT KL204 NV STACK VNAV KL204 ON", n).lines,
+            std::vector<std::string>{"ATWPT KL204,NV,VNAV,KL204,ON"});
+}
+
 // ATSPD on a deceleration; refusals change nothing; a condition leaves with its aircraft.
 TEST_F(ConditionalCommands, AtspdAndRefusals) {
   ASSERT_TRUE(run("CRE KL3 A320 52 4 90 FL100 280").ok);
@@ -89,6 +132,27 @@ TEST_F(ConditionalCommands, InAScnFile) {
   for (int i = 0; i < 3000 && !f->conditions.empty(); ++i) sim->tick();
   ASSERT_TRUE(f->conditions.empty());
   EXPECT_NEAR(units::mps_to_kt(f->aircraft.targets().speed.cas_mps), 300.0, 1e-6);
+}
+
+TEST_F(ConditionalCommands, AtStackInAScnFile) {
+  const Scenario s = load_scenario_file(TGF_SOURCE_DIR "/tests/data/bluesky_verbs/atwpt.scn");
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+  sim->load(s);
+  const Flight* f = flight("KL206");
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(f->conditions.size(), 1u);
+  const nav::LatLon east1{units::deg_to_rad(40.30), units::deg_to_rad(-73.30)};
+  double left_m = -1;
+  for (int i = 0; i < 6000 && left_m < 0; ++i) {
+    sim->tick();
+    if (f->conditions.empty()) {
+      const auto& p = f->aircraft.state().position;
+      left_m = nav::geodesic_inverse({p.lat_rad, p.lon_rad}, east1).s_m;
+    }
+  }
+  ASSERT_GE(left_m, 0.0) << "never fired";
+  EXPECT_LT(units::m_to_nm(left_m), 3.0);
+  EXPECT_NEAR(m_to_ft(f->aircraft.targets().h_m), 8000.0, 1.0);
 }
 
 }  // namespace
