@@ -55,8 +55,8 @@
 /// (Tables 10.1/10.2), flaps by the set speeds (10.1.1, never retracting, one step per update)
 /// and the gear down past the outer marker (10.1.5) or in the landing configuration; the
 /// approach energy management goes on in its landing state (vertical/approach_guidance.h:
-/// speed brakes by 10.1.3 triggers 3 and 4, the urgency's next flap and gear, none below
-/// 1,000 ft). Phase
+/// speed brakes by 10.1.3 triggers 3 and 4 (stowed below 1,000 ft), the urgency's next flap
+/// where it can be flown, else the speed brakes, then the gear). Phase
 /// flare, Region 10, from the flare height (control::flare_height_m: the seed's quadratic
 /// tangent to the aircraft's glide path, started where it touches down at the aiming point,
 /// at most 100 ft), on V_LD; touchdown when the wheels reach the runway; phase rollout, Region 11:

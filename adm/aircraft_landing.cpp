@@ -244,11 +244,6 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
   e.above_glide_slope_m =  // the indicated glide path, as the crew sees it
       h - control::glide_slope_altitude_m(d, ils_.gs_angle_rad, ils_.tch_m, ils_.elevation_m) -
       gs_error_m_;
-  e.outer_marker_passed = d <= terminal::kOuterMarker_m;
-  const vertical::Devices& dev = approach_.landing_step(e, flaps_, dt);
-  const bool urgent = dev.flap > flaps_ && !flare;  // Figure 10.3: the next flap asked for
-  const bool gate = H <= terminal::kLandingGateHeight_m;
-  bool brakes = dev.speed_brakes;
   // Desired speed: the approach schedule at the height above the runway (Tables 5.2/5.3), a
   // speed commanded on the slope down to the stabilised height, V_LD in the flare. The schedule
   // never raises the desired speed after capture: it only brings it down to V_LD.
@@ -260,14 +255,22 @@ dynamics::StepStatus Aircraft::approach_step(const dynamics::Environment& env) n
   else
     v_target = std::min(v_target, lon_.speed_desired);
   if (flare) v_target = v_ld_mps_;
+  e.outer_marker_passed = d <= terminal::kOuterMarker_m;
+  // The next setting only where it can fly the desired speed (Tables 10.1/10.2: never above
+  // its limit speed); else the urgency procedure goes on to the speed brakes (Figure 10.3).
+  const double next_limit = flaps_ < control::kFlapSettings - 1
+                                ? fs.limit_cas_mps[flaps_ + 1] - terminal::kLimitSpeedMargin_mps
+                                : 0.0;
+  const bool below_limit = cas <= next_limit;
+  e.next_flap_available = below_limit && v_target <= next_limit;
+  const vertical::Devices& dev = approach_.landing_step(e, flaps_, dt);
+  const bool urgent = dev.flap > flaps_ && !flare;  // Figure 10.3: the next flap asked for
+  const bool gate = H <= terminal::kLandingGateHeight_m;
+  bool brakes = dev.speed_brakes;
   device_timer_s_ += dt;
   if (flaps_ < control::kFlapSettings - 1) {
-    // The urgency procedure takes the next setting only where it can fly the desired speed
-    // (Tables 10.1/10.2: never above its limit speed); else it uses the speed brakes.
-    const double next_limit = fs.limit_cas_mps[flaps_ + 1] - terminal::kLimitSpeedMargin_mps;
-    const bool below_limit = cas <= next_limit;
     const bool want = control::scheduled_flaps(cas, fs) > flaps_ || (gate && below_limit) ||
-                      (urgent && below_limit && v_target <= next_limit);
+                      (urgent && e.next_flap_available);
     if (want && device_timer_s_ >= terminal::kFlapStepInterval_s) {
       ++flaps_;
       device_timer_s_ = 0.0;

@@ -535,7 +535,8 @@ constexpr std::array kTable = {
              arg<&AtWaypoint::command>("command", A::token, kRepeats)},
     .help = "Conditional command (BlueSky's AT acid wpt DO/STACK command): run the command once "
             "when the aircraft passes wpt, a waypoint of its route ahead (its active leg "
-            "moves past it, also by a DIRECT beyond it).",
+            "moves past it, also by a DIRECT beyond it); dropped when a new route no longer has "
+            "wpt.",
     .example = "ATWPT KLM123 EEL ALT KLM123 FL100"}),
   // --- environment ---------------------------------------------------------------------------
   declare<&commands::wind>({

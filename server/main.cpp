@@ -272,7 +272,8 @@ int main(int argc, char** argv) {
                    replay->header.clock == JournalClock::paced ? "paced" : "fast");
       sim.set_replay(std::move(*replay));
     }
-    if (!g_signal) sim.load(load_scenario_file(cfg.scenario, cfg.strict_scenario, cfg.sim.seed));
+    if (!g_signal) sim.load(load_scenario_file(cfg.scenario, cfg.strict_scenario, cfg.sim.seed,
+                                                 cfg.sim.speed));
     sim.set_resumable(cfg.control_enabled);
 
     std::unique_ptr<ControlServer> control;

@@ -20,6 +20,7 @@ struct PendingCondition {
   double last_difference = 0;  ///< target - actual at the last check
   Command command;             ///< what runs when it holds
   std::string text;            ///< the command as given (for the log)
+  std::string waypoint;        ///< waypoint: its id (the leg index is found again after a new route)
 };
 
 }  // namespace tgf::server

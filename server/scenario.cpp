@@ -174,14 +174,15 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source) {
   return s;
 }
 
-Scenario load_scenario_file(const std::filesystem::path& path, bool strict, std::uint64_t seed) {
+Scenario load_scenario_file(const std::filesystem::path& path, bool strict, std::uint64_t seed,
+                            double pace) {
   const std::string text = read_input_file(path.string(), "scenario file");
   const std::string source = path.filename().string();
   auto ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return std::tolower(ch); });
   if (ext == ".scn") {
-    ScenarioOptions options{.lenient = !strict, .seed = seed};
+    ScenarioOptions options{.lenient = !strict, .seed = seed, .pace = pace};
     // PCALL and IC name files as BlueSky does, relative to its scenario folder: tgf looks beside
     // the loaded file and then in its parent folders (a file in scenario/EHAM/ calling
     // EHAM/SID18LBERGI finds scenario/EHAM/SID18LBERGI.scn).

@@ -77,7 +77,8 @@ Scenario parse_yaml_scenario(std::string_view text, std::string_view source);
 /// (a line tgf cannot honour is a warning) unless `strict`, where any such line is an error.
 /// YAML scenarios are always strict.
 /// `seed`: a .scn's random traffic (MCRE, SYN SIMPLED), tgf-server's --seed.
+/// `pace`: the server's --speed, the rate a .scn's FF goes back to when the script set none.
 Scenario load_scenario_file(const std::filesystem::path& path, bool strict = false,
-                            std::uint64_t seed = 1);
+                            std::uint64_t seed = 1, double pace = 1.0);
 
 }  // namespace tgf::server

@@ -130,7 +130,10 @@ constexpr int kMaxCallDepth = 16;
 class Reader {
  public:
   Reader(const ScenarioOptions& options, ScenarioScript& script)
-      : options_(options), script_(script), random_(options.seed) {}
+      : options_(options),
+        script_(script),
+        random_(options.seed),
+        last_rate_(fmt::format("{}", options.pace)) {}
 
   // `offset`: added to the file's times; `not_before`: earlier times run then (PCALL's
   // merge); `args`: %0.. substitutions.
@@ -384,7 +387,7 @@ class Reader {
   std::optional<double> quit_s_;
   ShapeBook shapes_;
   ScenarioRandom random_;
-  std::string last_rate_ = "1";  // the script's last RATE/RTF/DTMULT factor (FF goes back)
+  std::string last_rate_;  // the script's last RATE/RTF/DTMULT factor, else the pace (FF goes back)
 };
 
 }  // namespace

@@ -63,6 +63,8 @@ struct ScenarioOptions {
   /// The seed of BlueSky's random traffic (MCRE, SYN SIMPLED: bluesky_traffic_generators.h);
   /// tgf-server gives its --seed, so a run is reproducible.
   std::uint64_t seed = 1;
+  /// The server's pace (--speed): the rate FF goes back to when the script set none.
+  double pace = 1.0;
 };
 
 struct ScenarioScript {

@@ -94,7 +94,7 @@ double RouteGuidance::route_distance_to_localizer_m() const noexcept {
   if (st.route_complete || st.leg < 0 || st.leg >= last) return kNone;
   const double r_t = vertical::turn_radius_m(in_.gs_mps, manager_.params().bank_nominal_rad);
   return vertical::route_distance_to_threshold_m(manager_.route(), st.leg, st.to_go_m, in_.pos,
-                                                 r_t);
+                                                 r_t, manager_.params().flyover_cutoff_rad);
 }
 
 void RouteGuidance::kinematics(const Aircraft& ac, const dynamics::Environment& env,

@@ -78,10 +78,10 @@ ZigguratTables make_ziggurat_tables() {
   return t;
 }
 
-const ZigguratTables& ziggurat() {
-  static const ZigguratTables t = make_ziggurat_tables();
-  return t;
-}
+// Built at static initialisation, not on first use: a function-local static would take its
+// guard (a lock) in the first tick that draws a normal.
+const ZigguratTables kZiggurat = make_ziggurat_tables();
+const ZigguratTables& ziggurat() { return kZiggurat; }
 }  // namespace
 
 double NavRandom::normal() {

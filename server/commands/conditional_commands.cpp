@@ -34,6 +34,25 @@ double actual(const PendingCondition& c, const Flight& f, const SimulationContex
   return 0.0;
 }
 
+// A waypoint condition follows its waypoint when a new route (ROUTE, an ILS from vectors, ...)
+// moves the leg indices: found again on the route ahead (or just passed), else false (dropped:
+// BlueSky's route.py drops the commands of the waypoints a new route deletes).
+bool follow_waypoint(PendingCondition& c, const Flight& f) {
+  const auto& m = f.guidance.manager();
+  const auto& route = m.route();
+  const auto leg = static_cast<std::size_t>(c.target);  // target = leg + 0.5
+  if (leg < route.size() && route[leg].fix.id == c.waypoint) return true;
+  const guidance::GuidanceStatus st = m.status();
+  const int from = std::max(st.leg - 1, 0);
+  for (std::size_t i = static_cast<std::size_t>(from); i < route.size(); ++i)
+    if (route[i].fix.id == c.waypoint) {
+      c.target = static_cast<double>(i) + 0.5;
+      c.last_difference = 1.0;  // still ahead of it (or passing it now)
+      return true;
+    }
+  return false;
+}
+
 // Parses the conditional's command as a .scn line would be (the BlueSky dialect, then the
 // parser); the condition added to the flight, or the error reply (nothing changed).
 Reply add(const std::string& callsign, PendingCondition cond, const std::vector<std::string>& words,
@@ -113,6 +132,7 @@ Reply at_waypoint(const AtWaypoint& c, SimulationContext& ctx) {
   PendingCondition p;
   p.kind = PendingCondition::Kind::waypoint;
   p.target = leg + 0.5;
+  p.waypoint = c.waypoint;
   return add(c.callsign, std::move(p), c.command, ctx, "ATWPT");
 }
 
@@ -122,6 +142,10 @@ void collect_due_conditions(SimulationContext& ctx, std::vector<DueCommand>& due
     auto& list = f.conditions;
     for (std::size_t k = 0; k < list.size();) {
       PendingCondition& c = list[k];
+      if (c.kind == PendingCondition::Kind::waypoint && !follow_waypoint(c, f)) {
+        list.erase(list.begin() + static_cast<std::ptrdiff_t>(k));  // its route was replaced
+        continue;
+      }
       const double diff = c.target - actual(c, f, ctx);
       if (diff * c.last_difference > 0.0) {  // the same side as before: not yet
         c.last_difference = diff;

@@ -93,9 +93,47 @@ TEST(RouteDistance, FromTheAircraftOnTheFirstLegAndNaNOffTheRoute) {
       route_distance_to_threshold_m(r, 0, pb.s_m, {deg_to_rad(52.0), deg_to_rad(4.0)}, rt);
   EXPECT_NEAR(x, pb.s_m + bt.s_m + rt * (dpsi - 2.0 * std::tan(0.5 * dpsi)), 1.0);
   // On the localizer leg: the distance to go alone.
-  EXPECT_NEAR(route_distance_to_threshold_m(r, 1, 1234.0, {}, rt), 1234.0, 1e-9);
+  const nav::LatLon on_final{deg_to_rad(52.291), deg_to_rad(4.8)};  // about 1,000 m before T
+  EXPECT_NEAR(route_distance_to_threshold_m(r, 1, 1234.0, on_final, rt), 1234.0, 1e-9);
   EXPECT_TRUE(std::isnan(route_distance_to_threshold_m(r, 2, 0.0, {}, rt)));
   EXPECT_TRUE(std::isnan(route_distance_to_threshold_m(r, -1, 0.0, {}, rt)));
+}
+
+// Review finding: a 160 deg turn is flown over the fix by the route manager (cutoff 150 deg),
+// so it saves nothing; with the old clamp at 0.999 pi its "saving" was -34 r_t and the sum went
+// negative. And however short the legs, the sum is never below the geodesic to the threshold.
+TEST(RouteDistance, TurnsPastTheFlyOverCutoffSaveNothingAndTheSumKeepsAboveTheGeodesic) {
+  guidance::Route r;
+  r.append_waypoint(wpt("A", 52.0, 4.0));
+  r.append_waypoint(wpt("B", 52.0, 4.5));
+  r.append_waypoint(wpt("C", 51.99, 4.2));  // back about 177 deg at B
+  guidance::Leg loc;
+  loc.type = guidance::LegType::CF;
+  loc.fix = wpt("T", 51.98, 3.9);
+  loc.course_rad = geo(51.99, 4.2, 51.98, 3.9).azi1_deg * std::numbers::pi / 180.0;
+  r.append(loc);
+  const double rt = turn_radius_m(units::kt_to_mps(250.0), deg_to_rad(25.0));
+  const double to_go = nm_to_m(5.0);
+  const Geo ab = geo(52.0, 4.0, 52.0, 4.5), bc = geo(52.0, 4.5, 51.99, 4.2),
+            ct = geo(51.99, 4.2, 51.98, 3.9);
+  ASSERT_GT(std::abs(std::remainder(bc.azi1_deg - ab.azi2_deg, 360.0)), 170.0);
+  const nav::LatLon from{deg_to_rad(52.0), deg_to_rad(4.5 - 5.0 * 1852.0 / 68500.0)};
+  const double x = route_distance_to_threshold_m(r, 1, to_go, from, rt);
+  EXPECT_GT(x, 0.0);
+  EXPECT_NEAR(x, to_go + bc.s_m + ct.s_m, 2.0);  // the turn at C is nearly straight
+  // Legs far shorter than the turn radius: the fly-by terms would exceed the legs.
+  guidance::Route tight;
+  tight.append_waypoint(wpt("A", 52.0, 4.0));
+  tight.append_waypoint(wpt("B", 52.0, 4.01));
+  tight.append_waypoint(wpt("C", 52.005, 4.011));
+  tight.append_waypoint(wpt("D", 52.005, 4.0));
+  tight.append(loc);
+  const nav::LatLon near_b{deg_to_rad(52.0), deg_to_rad(4.009)};
+  const Geo direct = geo(52.0, 4.009, 51.98, 3.9);
+  EXPECT_GE(route_distance_to_threshold_m(tight, 1, 70.0, near_b, rt), direct.s_m - 1e-6);
+  // The shared term: 90 deg saves r_t (pi/2 - 2); past the cutoff nothing.
+  EXPECT_NEAR(fly_by_saving_m(0.5 * std::numbers::pi, 1000.0), 1000.0 * (0.5 * std::numbers::pi - 2.0), 1e-9);
+  EXPECT_EQ(fly_by_saving_m(deg_to_rad(160.0), 1000.0), 0.0);
 }
 
 }  // namespace

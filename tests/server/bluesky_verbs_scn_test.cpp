@@ -240,6 +240,20 @@ TEST_F(BlueSkyVerbsScn, FastForwardForAWhile) {
   EXPECT_EQ(rates, (std::vector<std::string>{"0 RATE 2", "5 OP", "5 RATE 1000", "65 RATE 2"}));
 }
 
+// Review finding: without a RATE of the script's own, FF goes back to the server's pace
+// (--speed 4 here), not to 1.
+TEST(BlueSkyVerbsScnPace, FastForwardGoesBackToTheServersPace) {
+  ScenarioOptions o;
+  o.lenient = true;
+  o.pace = 4.0;
+  const ScenarioScript s = parse_scenario("00:00:05.00>FF 60\n", "ff_pace.scn", o);
+  std::vector<std::string> rates;
+  for (const auto& e : s.entries)
+    if (std::holds_alternative<SetRate>(e.command))
+      rates.push_back(fmt::format("{:g} {}", e.time_s, to_text(e.command)));
+  EXPECT_EQ(rates, (std::vector<std::string>{"5 RATE 1000", "65 RATE 4"}));
+}
+
 // CRE at M0.80 at 40000 ft, below the B77W's minimum there: created at the nearest Mach.
 TEST_F(BlueSkyVerbsScn, MachCreBelowTheMinimumIsCreatedAtTheNearestMach) {
   load("mach_high.scn");

@@ -93,6 +93,40 @@ TEST_F(ConditionalCommands, AtwptRunsTheCommandWhenTheWaypointIsPassed) {
   EXPECT_NEAR(m_to_ft(f->aircraft.targets().h_m), 8000.0, 1.0);
 }
 
+// Review finding: the condition follows its waypoint, not a leg index. A new route that puts
+// CW1 second still fires at CW1; one without CW1 drops the condition (as BlueSky's route.py
+// drops the commands of deleted waypoints).
+TEST_F(ConditionalCommands, AtwptFollowsItsWaypointThroughANewRoute) {
+  ASSERT_TRUE(run("CRE KL5 A320 52 4 90 FL100 250").ok);
+  ASSERT_TRUE(run("DEFWPT CW0 52 4.1").ok);
+  ASSERT_TRUE(run("DEFWPT CW1 52 4.3").ok);
+  ASSERT_TRUE(run("DEFWPT CW2 52 4.8").ok);
+  ASSERT_TRUE(run("ROUTE KL5 CW1 CW2").ok);
+  ASSERT_TRUE(run("ATWPT KL5 CW1 ALT KL5 FL80").ok);
+  ASSERT_TRUE(run("ATWPT KL5 CW2 SPD KL5 220").ok);
+  const Flight* f = flight("KL5");
+  ASSERT_EQ(f->conditions.size(), 2u);
+  ASSERT_TRUE(run("ROUTE KL5 CW0 CW1").ok);  // CW1 is now the second leg, CW2 gone
+  sim->tick();
+  ASSERT_EQ(f->conditions.size(), 1u) << "CW2's condition stays although its route is gone";
+  EXPECT_EQ(f->conditions.front().waypoint, "CW1");
+  const nav::LatLon cw0{units::deg_to_rad(52.0), units::deg_to_rad(4.1)};
+  const nav::LatLon cw1{units::deg_to_rad(52.0), units::deg_to_rad(4.3)};
+  double cw0_at_fire_m = -1, cw1_at_fire_m = -1;
+  for (int i = 0; i < 6000 && cw1_at_fire_m < 0; ++i) {
+    sim->tick();
+    if (f->conditions.empty()) {
+      const auto& p = f->aircraft.state().position;
+      cw0_at_fire_m = nav::geodesic_inverse({p.lat_rad, p.lon_rad}, cw0).s_m;
+      cw1_at_fire_m = nav::geodesic_inverse({p.lat_rad, p.lon_rad}, cw1).s_m;
+    }
+  }
+  ASSERT_GE(cw1_at_fire_m, 0.0) << "never fired";
+  EXPECT_LT(units::m_to_nm(cw1_at_fire_m), 3.0);  // at CW1, not when CW0 (the old index) passed
+  EXPECT_GT(units::m_to_nm(cw0_at_fire_m), 5.0);
+  EXPECT_NEAR(m_to_ft(f->aircraft.targets().h_m), 8000.0, 1.0);
+}
+
 // BlueSky's forms of it: DO or STACK; the aircraft put first when the command lacks it (the
 // dialect writes its arguments comma-separated, as the parser reads them).
 TEST(ConditionalCommandsDialect, AtDoAndStackAreAtwpt) {

@@ -45,15 +45,20 @@ double turn_radius_m(double ground_speed_mps, double bank_rad) {
   return ground_speed_mps * ground_speed_mps / (units::kG0_mps2 * std::tan(bank_rad));
 }
 
+double fly_by_saving_m(double course_change_rad, double turn_radius_m,
+                       double flyover_cutoff_rad) {
+  const double a = std::abs(course_change_rad);
+  if (!(a <= flyover_cutoff_rad)) return 0.0;
+  return turn_radius_m * (a - 2.0 * std::tan(0.5 * a));
+}
+
 double route_distance_m(std::span<const double> segment_m, std::span<const double> course_change_rad,
                         double turn_radius_m) {
   double d = 0.0;
   for (const double s : segment_m) d += s;
   const std::size_t turns = std::min(course_change_rad.size(), segment_m.size() > 0 ? segment_m.size() - 1 : 0);
-  for (std::size_t i = 0; i < turns; ++i) {
-    const double a = std::min(std::abs(course_change_rad[i]), 0.999 * std::numbers::pi);
-    d += turn_radius_m * (a - 2.0 * std::tan(0.5 * a));
-  }
+  for (std::size_t i = 0; i < turns; ++i)
+    d += fly_by_saving_m(course_change_rad[i], turn_radius_m);
   return d;
 }
 
@@ -168,7 +173,7 @@ EnergyDecision ApproachEnergyManager::evaluate(const EnergyInputs& in) noexcept 
   if (since_step_s_ < kUrgencyStepMin_s) return d;
   // Figure 10.3: next flap (below its limit speed), then speed brakes, then gear.
   const int next = dev_.flap + 1;
-  if (next <= 4 && in.cas_mps <= speeds_.v_lim[next]) {
+  if (next <= 4 && in.cas_mps <= speeds_.v_lim[next] && in.next_flap_available) {
     dev_.flap = next;
   } else if (!dev_.speed_brakes && dcd_sb_ > 0.0) {
     urgency_brakes_ = true;

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <span>
 
+#include "adm/guidance/lateral/guidance_params.h"
 #include "adm/performance/aircraft_type.h"
 #include "core/units.h"
 
@@ -36,8 +37,13 @@ double gradient_without_speed_brakes(double eg, double dcd_speed_brakes, double 
 inline constexpr double kDistanceCap_m = units::nm_to_m(20.0);
 /// Turn radius r_t = V_G^2 / (g tan phi) (seed 8.5).
 double turn_radius_m(double ground_speed_mps, double bank_rad);
-/// (10.7) Sum of the segment lengths plus r_t sum (dpsi_i - 2 tan(dpsi_i / 2)) over the fly-by
-/// course changes between them (|dpsi| in rad, one fewer than the segments). Uncapped.
+/// (10.7)'s term of one fly-by course change |dpsi| [rad]: r_t (dpsi - 2 tan(dpsi / 2)), a
+/// saving (<= 0). Turns sharper than flyover_cutoff_rad are flown over the fix (route manager,
+/// guidance_params.h): no saving.
+double fly_by_saving_m(double course_change_rad, double turn_radius_m,
+                       double flyover_cutoff_rad = guidance::GuidanceParams{}.flyover_cutoff_rad);
+/// (10.7) Sum of the segment lengths plus fly_by_saving_m over the course changes between them
+/// (one fewer than the segments). Uncapped.
 double route_distance_m(std::span<const double> segment_m, std::span<const double> course_change_rad,
                         double turn_radius_m);
 
@@ -90,6 +96,9 @@ struct EnergyInputs {
   bool restriction_missed = false;    ///< trigger 2: a crossing restriction predicted missed
   double above_glide_slope_m = 0;     ///< trigger 3 (landing): height above the glide slope
   bool outer_marker_passed = false;   ///< gear down in the landing sequence (seed 10.1.5)
+  /// The aircraft can take the next flap now (below its limit speed less the margin, at a
+  /// desired speed it can fly there): else Figure 10.3 goes on to the speed brakes.
+  bool next_flap_available = true;
 };
 
 struct Devices {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "adm/guidance/vertical/approach_energy.h"
 #include "adm/guidance/vertical/route_restrictions.h"
 #include "adm/navigation/geodesy.h"
 
@@ -36,7 +37,7 @@ double final_course(const guidance::Route& r, std::size_t i, const nav::LatLon& 
 
 double route_distance_to_threshold_m(const guidance::Route& route, int active_leg,
                                      double to_go_m, const nav::LatLon& from,
-                                     double turn_radius_m) {
+                                     double turn_radius_m, double flyover_cutoff_rad) {
   if (active_leg < 0 || static_cast<std::size_t>(active_leg) >= route.size())
     return std::numeric_limits<double>::quiet_NaN();
   const std::size_t a = static_cast<std::size_t>(active_leg);
@@ -49,14 +50,14 @@ double route_distance_to_threshold_m(const guidance::Route& route, int active_le
     d += leg_length_m(route, i);
     const nav::LatLon& fix = route[i - 1].fix.pos;
     const double out = initial_course(route, i, fix);
-    if (!route[i - 1].fix.fly_over) {
-      const double dpsi = std::min(std::abs(std::remainder(out - course_in, 2.0 * kPi)),
-                                   0.999 * kPi);
-      d += turn_radius_m * (dpsi - 2.0 * std::tan(0.5 * dpsi));
-    }
+    if (!route[i - 1].fix.fly_over)
+      d += fly_by_saving_m(std::remainder(out - course_in, 2.0 * kPi), turn_radius_m,
+                           flyover_cutoff_rad);
     course_in = final_course(route, i, fix);
   }
-  return d;
+  // No path to the threshold is shorter than the geodesic to it (fly-by savings of short legs
+  // could otherwise add up past it).
+  return std::max(d, nav::geodesic_inverse(from, route[route.size() - 1].fix.pos).s_m);
 }
 
 }  // namespace tgf::vertical
