@@ -32,22 +32,8 @@ std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 std::vector<double> edge_values() {
   std::vector<double> v;
   const double inf = std::numeric_limits<double>::infinity();
-  for (const double base : {0.0, std::numbers::pi, kTwoPi, 2 * kTwoPi, 3 * kTwoPi, 100 * kTwoPi}) {
-    for (const double s : {1.0, -1.0}) {
-      double x = s * base;
-      v.push_back(x);
-      double up = x, down = x;
-      for (int i = 0; i < 4; ++i) {
-        up = std::nextafter(up, inf);
-        down = std::nextafter(down, -inf);
-        v.push_back(up);
-        v.push_back(down);
-      }
-    }
-  }
-  // pi - the double next to pi and its neighbours, where a + pi rounds onto 0 or 2 pi.
-  for (const double x : {std::numbers::pi, -std::numbers::pi, 3 * std::numbers::pi,
-                         -3 * std::numbers::pi}) {
+  // The four doubles on each side of x.
+  const auto push_neighbours = [&v, inf](double x) {
     double up = x, down = x;
     for (int i = 0; i < 4; ++i) {
       up = std::nextafter(up, inf);
@@ -55,7 +41,17 @@ std::vector<double> edge_values() {
       v.push_back(up);
       v.push_back(down);
     }
+  };
+  for (const double base : {0.0, std::numbers::pi, kTwoPi, 2 * kTwoPi, 3 * kTwoPi, 100 * kTwoPi}) {
+    for (const double s : {1.0, -1.0}) {
+      v.push_back(s * base);
+      push_neighbours(s * base);
+    }
   }
+  // pi - the double next to pi and its neighbours, where a + pi rounds onto 0 or 2 pi.
+  for (const double x : {std::numbers::pi, -std::numbers::pi, 3 * std::numbers::pi,
+                         -3 * std::numbers::pi})
+    push_neighbours(x);
   v.push_back(-0.0);
   v.push_back(1e-300);
   v.push_back(-1e-300);
